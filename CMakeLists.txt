@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.25)
+project(inkline VERSION 0.1.0 LANGUAGES CXX)
+
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_BINARY_DIR)
+  message(FATAL_ERROR "inkline: in-source builds are not allowed; use a preset: cmake --preset release")
+endif()
+
+option(INKLINE_BUILD_TESTS "Build unit tests" ON)
+option(INKLINE_BUILD_BENCHMARKS "Build Google Benchmark programs" ON)
+option(INKLINE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+add_compile_options(-Wall -Wextra)
+if(INKLINE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(OpenMesh REQUIRED)
+find_package(CGAL REQUIRED)
+find_package(pugixml REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-svg cairo-pdf cairo-png)
+find_package(glm CONFIG QUIET)
+if(NOT TARGET glm::glm)
+  add_library(glm::glm INTERFACE IMPORTED)
+endif()
+
+add_subdirectory(src)
+add_subdirectory(export)
+
+# The command-line program.
+add_executable(inkline src/cli/main.cpp src/cli/options.cpp)
+target_link_libraries(inkline PRIVATE inkline_core inkline_export)
+target_compile_definitions(inkline PRIVATE INKLINE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+set_target_properties(inkline PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+if(INKLINE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

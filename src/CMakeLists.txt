@@ -1,0 +1,13 @@
+# inkline_base: the plain types of src/core/ (glm and std only). export/ links this alone.
+file(GLOB INKLINE_BASE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
+add_library(inkline_base STATIC ${INKLINE_BASE_SOURCES})
+target_include_directories(inkline_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(inkline_base PUBLIC glm::glm)
+
+# inkline_core: every stage of the frame pipeline. No Cairo here (design.md).
+file(GLOB_RECURSE INKLINE_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(FILTER INKLINE_CORE_SOURCES EXCLUDE REGEX "/src/(cli|core)/")
+add_library(inkline_core STATIC ${INKLINE_CORE_SOURCES})
+target_link_libraries(inkline_core
+  PUBLIC inkline_base OpenMeshCore
+  PRIVATE CGAL::CGAL pugixml::pugixml PkgConfig::OSMESA)

@@ -1,0 +1,18 @@
+#pragma once
+// A chain of segments that forms one continuous image-space curve (hybrid paper §5).
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "core/edge_kind.h"
+
+namespace inkline {
+
+struct Path {
+  std::vector<glm::dvec2> points;  // [output px]
+  std::vector<double> depth;       // NDC depth per point (same size as points)
+  bool closed = false;
+  EdgeKind kind = EdgeKind::None;  // union of the kinds of its segments
+};
+
+}  // namespace inkline

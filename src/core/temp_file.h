@@ -1,0 +1,31 @@
+#pragma once
+// Writing a file so that it appears whole or not at all: write to a temporary name in the
+// target folder, then rename over the target. Nothing the user had is replaced by a
+// half-written file.
+#include <string>
+
+namespace inkline {
+
+class TempFile {
+ public:
+  explicit TempFile(std::string target);
+  ~TempFile();  // removes the temporary file unless committed
+  TempFile(const TempFile&) = delete;
+  TempFile& operator=(const TempFile&) = delete;
+
+  const std::string& path() const { return path_; }  // where to write
+  /// Renames the temporary file onto the target; throws InputError when it cannot.
+  void commit();
+
+ private:
+  std::string target_, path_;
+  bool committed_ = false;
+};
+
+/// Creates the parent folders of path; throws InputError naming path when it cannot.
+void make_parent_folders(const std::string& path);
+
+/// Writes text to path through a TempFile (parent folders created).
+void write_text_file(const std::string& path, const std::string& text);
+
+}  // namespace inkline

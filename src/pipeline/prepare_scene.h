@@ -1,0 +1,31 @@
+#pragma once
+// From a Scene to what every frame draws from: the world-space geometry of all its meshes
+// and the camera (framing the meshes automatically when the scene gives none).
+#include "core/camera.h"
+#include "core/mesh_geometry.h"
+#include "scene/scene.h"
+
+namespace inkline {
+
+struct PreparedScene {
+  MeshGeometry geometry;
+  Camera camera;                  // near/far set from the scene bounds where left at 0
+  size_t faces_in_files = 0;      // after triangulation, all meshes
+  size_t degenerate_faces = 0;    // dropped entirely
+  size_t non_manifold_faces = 0;  // kept as occluders, their edges not classified
+  double load_ms = 0.0;
+};
+
+/// Loads every mesh (load_mesh), applies fit and transform, and frames the camera.
+/// Throws InputError for bad meshes or a scene with no faces left.
+PreparedScene prepare_scene(const Scene& scene);
+
+/// The automatic camera: looks at the bounding-box centre from the direction of the
+/// default eye (2.5, -2.5, 1.8), z up, at the given fovy, from the distance at which the
+/// bounding sphere just fits the narrower field of view.
+Camera frame_bounds(const Camera& base, glm::dvec3 bbox_min, glm::dvec3 bbox_max);
+
+/// Near/far planes from the geometry's bounding sphere (those left at 0 in cam).
+Camera with_scene_depth_range(const Camera& cam, const MeshGeometry& g);
+
+}  // namespace inkline

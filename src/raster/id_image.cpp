@@ -1,0 +1,164 @@
+#include "raster/id_image.h"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <limits>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "core/errors.h"
+#include "core/tolerances.h"
+#include "raster/gl.h"
+#include "raster/gl_context.h"
+
+namespace inkline {
+namespace {
+
+// ID = base + index of the primitive in the draw call, written as RGBA bytes so that the
+// little-endian 32-bit word read back is the ID itself.
+const char* kVertexShader = R"(#version 330 core
+layout(location = 0) in vec3 position;
+uniform mat4 mvp;
+void main() { gl_Position = mvp * vec4(position, 1.0); }
+)";
+const char* kFragmentShader = R"(#version 330 core
+uniform uint base;
+out vec4 color;
+void main() {
+  uint id = base + uint(gl_PrimitiveID);
+  color = vec4(uvec4(id & 255u, (id >> 8) & 255u, (id >> 16) & 255u, id >> 24)) / 255.0;
+}
+)";
+
+static_assert(std::endian::native == std::endian::little,
+              "ID bytes are read back as little-endian words");
+
+}  // namespace
+
+struct IdRenderer::Impl {
+  GLuint program = 0, vao = 0, positions = 0, face_indices = 0, edge_indices = 0;
+  GLint mvp_loc = -1, base_loc = -1;
+  glm::dvec3 origin{0.0};  // positions are uploaded relative to this point (precision)
+  gl::Framebuffer fbo;
+  size_t n_faces = 0;
+};
+
+IdRenderer::IdRenderer(const MeshGeometry& g) : impl_(std::make_unique<Impl>()) {
+  shared_gl_context().make_current();
+  Impl& m = *impl_;
+  m.program = gl::make_program(kVertexShader, kFragmentShader);
+  m.mvp_loc = glGetUniformLocation(m.program, "mvp");
+  m.base_loc = glGetUniformLocation(m.program, "base");
+  m.origin = (g.bbox_min + g.bbox_max) * 0.5;
+  m.n_faces = g.n_faces();
+
+  std::vector<float> xyz;
+  xyz.reserve(g.positions.size() * 3);
+  for (const auto& p : g.positions)
+    for (int k = 0; k < 3; ++k) xyz.push_back(float(p[k] - m.origin[k]));
+
+  glGenVertexArrays(1, &m.vao);
+  glBindVertexArray(m.vao);
+  glGenBuffers(1, &m.positions);
+  glBindBuffer(GL_ARRAY_BUFFER, m.positions);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(xyz.size() * sizeof(float)), xyz.data(), GL_STATIC_DRAW);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+  glEnableVertexAttribArray(0);
+  glGenBuffers(1, &m.face_indices);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.face_indices);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(g.faces.size() * sizeof(glm::uvec3)),
+               g.faces.data(), GL_STATIC_DRAW);
+  glGenBuffers(1, &m.edge_indices);
+  glBindVertexArray(0);
+  gl::check("uploading the mesh");
+}
+
+IdRenderer::~IdRenderer() {
+  shared_gl_context().make_current();
+  Impl& m = *impl_;
+  glDeleteBuffers(1, &m.positions);
+  glDeleteBuffers(1, &m.face_indices);
+  glDeleteBuffers(1, &m.edge_indices);
+  glDeleteVertexArrays(1, &m.vao);
+  glDeleteProgram(m.program);
+}
+
+IdImage IdRenderer::render(const Camera& cam, const MeshGeometry& g,
+                           const std::vector<FeatureEdge>& features, double id_scale) {
+  GlContext& context = shared_gl_context();
+  context.make_current();
+  Impl& m = *impl_;
+
+  IdImage img;
+  img.width = std::max(1, int(std::lround(cam.width * id_scale)));
+  img.height = std::max(1, int(std::lround(cam.height * id_scale)));
+  img.scale_x = double(img.width) / cam.width;
+  img.scale_y = double(img.height) / cam.height;
+  img.n_faces = uint32_t(m.n_faces);
+  if (img.width > context.max_size() || img.height > context.max_size())
+    throw InputError("ID image of " + std::to_string(img.width) + "x" + std::to_string(img.height) +
+                     " px exceeds the OpenGL limit of " + std::to_string(context.max_size()) +
+                     " px a side: lower --id-scale or --size");
+  if (double(m.n_faces) + double(features.size()) + 1.0 > double(std::numeric_limits<uint32_t>::max()))
+    throw InputError("scene has too many faces and edges for 32-bit IDs");
+
+  m.fbo.resize(img.width, img.height);
+  m.fbo.bind();
+  glDisable(GL_DITHER);
+  glDisable(GL_BLEND);
+  glDisable(GL_MULTISAMPLE);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_LINE_SMOOTH);
+  glEnable(GL_DEPTH_TEST);
+  glClearColor(0, 0, 0, 0);
+  glClearDepth(1.0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+
+  const glm::dmat4 mvp = cam.view_projection() * glm::translate(glm::dmat4(1.0), m.origin);
+  const glm::mat4 mvp_f(mvp);
+  glUseProgram(m.program);
+  glUniformMatrix4fv(m.mvp_loc, 1, GL_FALSE, glm::value_ptr(mvp_f));
+  glBindVertexArray(m.vao);
+
+  // Faces, pushed back so that their own edges win the depth test.
+  glDepthFunc(GL_LESS);
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  glPolygonOffset(tol::kFaceOffsetFactor, tol::kFaceOffsetUnits);
+  glUniform1ui(m.base_loc, 1u);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.face_indices);
+  glDrawElements(GL_TRIANGLES, GLsizei(m.n_faces * 3), GL_UNSIGNED_INT, nullptr);
+  glDisable(GL_POLYGON_OFFSET_FILL);
+
+  // Feature edges, 1 px lines.
+  if (!features.empty()) {
+    std::vector<uint32_t> lines;
+    lines.reserve(features.size() * 2);
+    for (const FeatureEdge& f : features) {
+      lines.push_back(g.edges[f.edge].v0);
+      lines.push_back(g.edges[f.edge].v1);
+    }
+    glDepthFunc(GL_LEQUAL);
+    glLineWidth(1.0f);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.edge_indices);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(lines.size() * sizeof(uint32_t)),
+                 lines.data(), GL_STREAM_DRAW);
+    glUniform1ui(m.base_loc, img.n_faces + 1u);
+    glDrawElements(GL_LINES, GLsizei(lines.size()), GL_UNSIGNED_INT, nullptr);
+  }
+  glBindVertexArray(0);
+
+  // Read back, flipping GL's bottom-up rows into image space (row 0 at the top).
+  std::vector<uint32_t> bottom_up(size_t(img.width) * size_t(img.height));
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, img.width, img.height, GL_RGBA, GL_UNSIGNED_BYTE, bottom_up.data());
+  gl::check("drawing the ID image");
+  img.ids.resize(bottom_up.size());
+  for (int y = 0; y < img.height; ++y)
+    std::copy_n(bottom_up.begin() + ptrdiff_t(size_t(img.height - 1 - y) * size_t(img.width)),
+                img.width, img.ids.begin() + ptrdiff_t(size_t(y) * size_t(img.width)));
+  return img;
+}
+
+}  // namespace inkline

@@ -1,0 +1,24 @@
+#pragma once
+// Meshes built in code, for tests, benchmarks and scenes (<mesh procedural="…">): their
+// outlines are known analytically. All are closed and outward-oriented except the plane.
+#include "core/mesh.h"
+
+namespace inkline {
+
+/// Axis-aligned cube centred at the origin with the given side length (12 triangles).
+Mesh make_cube(double side = 1.0);
+
+/// UV sphere centred at the origin: `segments` around the z axis, `rings` from pole to pole.
+Mesh make_uv_sphere(double radius = 0.5, int segments = 128, int rings = 64);
+
+/// Torus around the z axis: major radius R (centre of the tube), minor radius r.
+Mesh make_torus(double major_radius = 0.35, double minor_radius = 0.15, int segments = 128,
+                int tube_segments = 48);
+
+/// Square in the z = 0 plane, centred at the origin, normal +z, `cells` × `cells` quads.
+Mesh make_plane(double side = 1.0, int cells = 1);
+
+/// Appends src to dst, transformed by (scale, then translate).
+void append_mesh(Mesh& dst, const Mesh& src, double scale, const OpenMesh::Vec3d& offset);
+
+}  // namespace inkline

@@ -1,0 +1,137 @@
+#include "visibility/visible_segments.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/tolerances.h"
+
+namespace inkline {
+namespace {
+
+// Clips the parameter range [t0, t1] of the clip-space segment c0 -> c1 to the half-space
+// a * c >= 0 (one plane of the view volume). Returns false when nothing is left.
+bool clip_plane(double d0, double d1, double& t0, double& t1) {
+  if (d0 < 0 && d1 < 0) return false;
+  if (d0 >= 0 && d1 >= 0) return true;
+  const double t = d0 / (d0 - d1);
+  if (d0 < 0) t0 = std::max(t0, t);
+  else t1 = std::min(t1, t);
+  return t0 <= t1;
+}
+
+// Liang–Barsky: clips the screen-space parameter range [s0, s1] of p0 -> p1 to a box.
+bool clip_box(glm::dvec2 p0, glm::dvec2 p1, glm::dvec2 lo, glm::dvec2 hi, double& s0, double& s1) {
+  const glm::dvec2 d = p1 - p0;
+  for (int k = 0; k < 2; ++k) {
+    if (d[k] == 0.0) {
+      if (p0[k] < lo[k] || p0[k] > hi[k]) return false;
+      continue;
+    }
+    double a = (lo[k] - p0[k]) / d[k], b = (hi[k] - p0[k]) / d[k];
+    if (a > b) std::swap(a, b);
+    s0 = std::max(s0, a);
+    s1 = std::min(s1, b);
+  }
+  return s0 <= s1;
+}
+
+}  // namespace
+
+VisibleSegments visible_segments(const IdImage& img, const MeshGeometry& g, const Camera& cam,
+                                 const std::vector<FeatureEdge>& features,
+                                 const VisibilityOptions& opt) {
+  VisibleSegments out;
+
+  // Build L: the feature edges that contributed at least one pixel.
+  std::vector<uint8_t> in_L(features.size(), 0);
+  for (uint32_t id : img.ids)
+    if (img.is_feature(id)) in_L[img.feature_index(id)] = 1;
+
+  const glm::dmat4 vp = cam.view_projection();
+  const double W = img.width, H = img.height;  // [ID px]
+  const double R = opt.probe_px;
+  std::vector<uint32_t> neighbours, met;  // per segment, per sample
+
+  for (size_t k = 0; k < features.size(); ++k) {
+    if (!in_L[k]) continue;
+    ++out.edges_in_L;
+    const uint32_t own_id = img.n_faces + 1 + uint32_t(k);
+    const MeshEdge& e = g.edges[features[k].edge];
+    const glm::dvec4 c0 = vp * glm::dvec4(g.positions[e.v0], 1.0);
+    const glm::dvec4 c1 = vp * glm::dvec4(g.positions[e.v1], 1.0);
+
+    // Clip the edge to the near and far planes (-w <= z <= w) and to w > 0.
+    double t0 = 0.0, t1 = 1.0;
+    if (!clip_plane(c0.z + c0.w, c1.z + c1.w, t0, t1) ||
+        !clip_plane(c0.w - c0.z, c1.w - c1.z, t0, t1) ||
+        !clip_plane(c0.w - tol::kMinClipW, c1.w - tol::kMinClipW, t0, t1))
+      continue;
+    const glm::dvec4 q0 = c0 + (c1 - c0) * t0, q1 = c0 + (c1 - c0) * t1;
+    const glm::dvec3 p0 = clip_to_image(q0, W, H), p1 = clip_to_image(q1, W, H);
+
+    // Restrict the scan to the image, widened by the probe radius.
+    double s0 = 0.0, s1 = 1.0;
+    const glm::dvec2 a(p0), b(p1);
+    if (!clip_box(a, b, glm::dvec2(-R - 1), glm::dvec2(W + R + 1, H + R + 1), s0, s1)) continue;
+
+    // Screen parameter s -> edge parameter t (perspective-correct) and NDC depth.
+    auto edge_t = [&](double s) {
+      const double num = s * q0.w, den = s * q0.w + (1.0 - s) * q1.w;
+      const double u = den != 0.0 ? num / den : s;
+      return t0 + (t1 - t0) * u;
+    };
+    auto depth = [&](double s) { return p0.z + (p1.z - p0.z) * s; };
+
+    const glm::dvec2 d = b - a;
+    const double len = glm::length(d) * (s1 - s0);
+    const glm::dvec2 nrm = glm::length(d) > 0.0 ? glm::dvec2(-d.y, d.x) / glm::length(d)
+                                               : glm::dvec2(0.0);
+    const int n = std::max(1, int(std::ceil(len / tol::kScanStepPx)));
+    const double ds = (s1 - s0) / n;
+
+    // Scan: at each sample, look at the point and along the perpendicular.
+    auto shows_up = [&](double s) {
+      const glm::dvec2 p = a + d * s;
+      bool seen = false;
+      met.clear();
+      for (int j = -int(R); j <= int(R); ++j) {
+        const glm::dvec2 q = p + nrm * double(j);
+        const uint32_t id = img.at(int(std::floor(q.x)), int(std::floor(q.y)));
+        if (id == own_id) seen = true;
+        else if (img.is_feature(id)) met.push_back(features[img.feature_index(id)].edge);
+      }
+      if (seen) neighbours.insert(neighbours.end(), met.begin(), met.end());
+      return seen;
+    };
+
+    // Record each run of visible samples as a segment.
+    int run_start = -1;
+    neighbours.clear();
+    for (int i = 0; i <= n + 1; ++i) {
+      const bool vis = i <= n && shows_up(s0 + ds * i);
+      if (vis && run_start < 0) run_start = i;
+      if (vis || run_start < 0) continue;
+      const int i0 = run_start, i1 = i - 1;
+      run_start = -1;
+      const double sa = i0 == 0 ? s0 : s0 + ds * (i0 - 0.5);
+      const double sb = i1 == n ? s1 : s0 + ds * (i1 + 0.5);
+      Segment seg;
+      seg.a = (a + d * sa) / glm::dvec2(img.scale_x, img.scale_y);
+      seg.b = (a + d * sb) / glm::dvec2(img.scale_x, img.scale_y);
+      seg.za = depth(sa);
+      seg.zb = depth(sb);
+      seg.ta = edge_t(sa);
+      seg.tb = edge_t(sb);
+      seg.edge = features[k].edge;
+      seg.kind = features[k].kind;
+      std::sort(neighbours.begin(), neighbours.end());
+      neighbours.erase(std::unique(neighbours.begin(), neighbours.end()), neighbours.end());
+      seg.neighbours = neighbours;
+      neighbours.clear();
+      out.segments.push_back(std::move(seg));
+    }
+  }
+  return out;
+}
+
+}  // namespace inkline
