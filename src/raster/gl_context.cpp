@@ -42,8 +42,9 @@ void GlContext::make_current() {
 }
 
 GlContext& shared_gl_context() {
-  static GlContext context;
-  return context;
+  // Never destroyed: renderers held in other statics may outlive any destruction order.
+  static GlContext* context = new GlContext;
+  return *context;
 }
 
 namespace gl {

@@ -76,7 +76,11 @@ IdRenderer::IdRenderer(const MeshGeometry& g) : impl_(std::make_unique<Impl>()) 
 }
 
 IdRenderer::~IdRenderer() {
-  shared_gl_context().make_current();
+  try {
+    shared_gl_context().make_current();
+  } catch (...) {
+    return;  // no context left to free the buffers in
+  }
   Impl& m = *impl_;
   glDeleteBuffers(1, &m.positions);
   glDeleteBuffers(1, &m.face_indices);

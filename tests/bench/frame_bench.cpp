@@ -1,0 +1,85 @@
+// Per-stage timings of one frame on real meshes, at the foundation issue's camera:
+//   build/release/tests/inkline_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+// Stages are timed separately (detect, ID image, visible segments) and together.
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "pipeline/prepare_scene.h"
+#include "pipeline/render_frame.h"
+#include "scene/scene.h"
+
+using namespace inkline;
+
+namespace {
+
+struct Fixture {
+  PreparedScene scene;
+  std::unique_ptr<IdRenderer> ids;
+};
+
+// The scene of the command: fitted mesh, eye (2.5,-2.5,1.8), z up, fov 35, 512².
+Fixture* load(const std::string& name, int size) {
+  const std::string file = std::string(INKLINE_SOURCE_DIR) + "/samples/meshes/" + name + ".off";
+  if (!std::filesystem::exists(file)) return nullptr;
+  Scene s;
+  s.source = file;
+  s.meshes.push_back({file, glm::dmat4(1.0), true});
+  s.camera_given = true;
+  s.camera.width = s.camera.height = size;
+  auto* f = new Fixture{prepare_scene(s), nullptr};
+  f->ids = std::make_unique<IdRenderer>(f->scene.geometry);
+  return f;
+}
+
+Fixture* cached(const std::string& name, int size) {
+  static std::map<std::string, std::unique_ptr<Fixture>> cache;
+  auto& slot = cache[name + std::to_string(size)];
+  if (!slot) slot.reset(load(name, size));
+  return slot.get();
+}
+
+void frame(benchmark::State& state, const std::string& name, const std::string& stage) {
+  Fixture* f = cached(name, int(state.range(0)));
+  if (!f) {
+    state.SkipWithError("mesh missing: run samples/fetch-meshes.sh");
+    return;
+  }
+  const MeshGeometry& g = f->scene.geometry;
+  const Camera& cam = f->scene.camera;
+  const DetectedEdges detected = detect_edges(g, cam);
+  const IdImage img = f->ids->render(cam, g, detected.features, 1.0);
+  for (auto _ : state) {
+    if (stage == "detect") {
+      benchmark::DoNotOptimize(detect_edges(g, cam));
+    } else if (stage == "id_image") {
+      benchmark::DoNotOptimize(f->ids->render(cam, g, detected.features, 1.0));
+    } else if (stage == "visibility") {
+      benchmark::DoNotOptimize(visible_segments(img, g, cam, detected.features));
+    } else {  // detect + ID image + visible segments, as render_frame runs them
+      benchmark::DoNotOptimize(render_frame(g, *f->ids, cam, FrameOptions{}));
+    }
+  }
+}
+
+void register_all() {
+  for (const char* mesh : {"triceratops", "fandisk", "armadillo"})
+    for (const char* stage : {"detect", "id_image", "visibility", "frame"})
+      benchmark::RegisterBenchmark((std::string(mesh) + "/" + stage).c_str(),
+                                   [=](benchmark::State& s) { frame(s, mesh, stage); })
+          ->Arg(512)
+          ->Unit(benchmark::kMillisecond);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  register_all();
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
