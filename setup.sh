@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# inkline's one entry point on a fresh Debian 12 machine:
+#   ./setup.sh demo   install what is missing, build Release, render the default sample scene
+#   ./setup.sh test   install what is missing, build Release and Debug (ASan + UBSan), run
+#                     the whole test suite through CTest on both
+#   ./setup.sh build  install what is missing and build Release only
+# Idempotent: packages already installed, meshes already unpacked and builds up to date
+# are left alone.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")"
+
+PACKAGES=(build-essential cmake ninja-build pkg-config
+          libopenmesh-dev libcgal-dev libglm-dev libosmesa6-dev libcairo2-dev libpugixml-dev
+          libgtest-dev libbenchmark-dev libcgal-demo)
+
+install_packages() {
+  local missing=()
+  for p in "${PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  if [ "$(id -u)" -ne 0 ]; then
+    echo "inkline: missing Debian packages: ${missing[*]}" >&2
+    echo "inkline: run as root:  sudo apt-get update && sudo apt-get install -y ${missing[*]}" >&2
+    exit 1
+  fi
+  echo "inkline: installing ${missing[*]}"
+  apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+}
+
+build() {  # build PRESET
+  [ -f "build/$1/build.ninja" ] || cmake --preset "$1" >/dev/null
+  cmake --build --preset "$1" -j "$(nproc)"
+}
+
+cmd="${1:-demo}"
+case "$cmd" in
+  demo|test|build) ;;
+  *) echo "usage: ./setup.sh [demo|test|build]" >&2; exit 2 ;;
+esac
+
+install_packages
+bash samples/fetch-meshes.sh
+build release
+case "$cmd" in
+  demo)
+    ./build/release/inkline ;;
+  test)
+    ctest --preset release -j "$(nproc)"
+    build debug
+    ctest --preset debug -j "$(nproc)" ;;
+esac
