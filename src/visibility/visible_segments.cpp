@@ -50,7 +50,7 @@ VisibleSegments visible_segments(const IdImage& img, const MeshGeometry& g, cons
   const glm::dmat4 vp = cam.view_projection();
   const double W = img.width, H = img.height;  // [ID px]
   const double R = opt.probe_px;
-  std::vector<uint32_t> neighbours, met;  // per segment, per sample
+  std::vector<uint32_t> neighbours, met, before;  // per segment, this sample, last hidden one
 
   for (size_t k = 0; k < features.size(); ++k) {
     if (!in_L[k]) continue;
@@ -89,27 +89,35 @@ VisibleSegments visible_segments(const IdImage& img, const MeshGeometry& g, cons
     const int n = std::max(1, int(std::ceil(len / tol::kScanStepPx)));
     const double ds = (s1 - s0) / n;
 
-    // Scan: at each sample, look at the point and along the perpendicular.
-    auto shows_up = [&](double s) {
+    // Scan: at each sample, look at the point and along the perpendicular; `found` gets the
+    // other feature edges seen there.
+    auto shows_up = [&](double s, std::vector<uint32_t>& found) {
       const glm::dvec2 p = a + d * s;
       bool seen = false;
-      met.clear();
+      found.clear();
       for (int j = -int(R); j <= int(R); ++j) {
         const glm::dvec2 q = p + nrm * double(j);
         const uint32_t id = img.at(int(std::floor(q.x)), int(std::floor(q.y)));
         if (id == own_id) seen = true;
-        else if (img.is_feature(id)) met.push_back(features[img.feature_index(id)].edge);
+        else if (img.is_feature(id)) found.push_back(features[img.feature_index(id)].edge);
       }
-      if (seen) neighbours.insert(neighbours.end(), met.begin(), met.end());
       return seen;
     };
 
-    // Record each run of visible samples as a segment.
+    // Record each run of visible samples as a segment. Its neighbours are the edges met on
+    // its samples and on the hidden samples just before and after it (where an adjacent
+    // edge took the shared pixel).
     int run_start = -1;
     neighbours.clear();
+    before.clear();
     for (int i = 0; i <= n + 1; ++i) {
-      const bool vis = i <= n && shows_up(s0 + ds * i);
-      if (vis && run_start < 0) run_start = i;
+      const bool vis = i <= n && shows_up(s0 + ds * i, met);
+      if (i <= n && (vis || run_start >= 0)) neighbours.insert(neighbours.end(), met.begin(), met.end());
+      if (vis && run_start < 0) {
+        run_start = i;
+        neighbours.insert(neighbours.end(), before.begin(), before.end());
+      }
+      if (!vis) before = met;
       if (vis || run_start < 0) continue;
       const int i0 = run_start, i1 = i - 1;
       run_start = -1;
