@@ -1,0 +1,175 @@
+// The inkline program as a user runs it: the issue's command, determinism, and bad input
+// (one clear message naming the file, exit code 2, no output file, nothing overwritten).
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <pugixml.hpp>
+
+#include "support/scenes.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Run {
+  int code = -1;
+  std::string output;  // stdout and stderr
+};
+
+Run run(const std::string& args, const std::string& cwd) {
+  const std::string cmd = "cd '" + cwd + "' && '" INKLINE_BINARY "' " + args + " 2>&1";
+  Run r;
+  FILE* p = popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf;
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+
+const std::string kTriceratops = INKLINE_SOURCE_DIR "/samples/meshes/triceratops.off";
+const std::string kIssueCommand =
+    "render '" + kTriceratops +
+    "' --fit --size 512x512 --eye 2.5,-2.5,1.8 --target 0,0,0 --up 0,0,1 --fov 35 "
+    "-o t.svg -o t.pdf -o t.png --stats t.json";
+
+bool no_files_but(const std::string& dir, const std::vector<std::string>& allowed) {
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+TEST(cli, issue_command_writes_svg_pdf_png_and_stats) {
+  if (!fs::exists(kTriceratops)) GTEST_SKIP() << "run samples/fetch-meshes.sh";
+  const std::string dir = inkline::test::fresh_dir("cli-issue");
+  const Run r = run(kIssueCommand, dir);
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* f : {"t.svg", "t.pdf", "t.png", "t.json"}) {
+    EXPECT_TRUE(fs::exists(dir + "/" + f)) << f;
+    EXPECT_NE(r.output.find(f), std::string::npos) << "the paths written are printed";
+  }
+  // SVG in px, viewBox matching the image-space convention, one path per segment.
+  pugi::xml_document doc;
+  ASSERT_TRUE(doc.load_file((dir + "/t.svg").c_str()));
+  const pugi::xml_node svg = doc.child("svg");
+  EXPECT_STREQ(svg.attribute("width").value(), "512px");
+  EXPECT_STREQ(svg.attribute("height").value(), "512px");
+  EXPECT_STREQ(svg.attribute("viewBox").value(), "0 0 512 512");
+  size_t paths = 0;
+  for (auto p : doc.select_nodes("//path")) paths += p.node().attribute("d") ? 1 : 0;
+  EXPECT_GT(paths, 300u);
+  EXPECT_EQ(slurp(dir + "/t.pdf").rfind("%PDF-", 0), 0u);
+  EXPECT_EQ(slurp(dir + "/t.png").substr(1, 3), "PNG");
+  // The stats have the documented shape.
+  const std::string json = slurp(dir + "/t.json");
+  for (const char* key : {"\"frames\"", "\"frame\": 1", "\"load\"", "\"detect\"", "\"id_image\"",
+                          "\"visibility\"", "\"export\"", "\"total\"", "\"faces\": 5660",
+                          "\"edges\": 8490", "\"silhouette_edges\": 771", "\"border_edges\": 0",
+                          "\"crease_edges\": 117", "\"edges_in_L\"", "\"segments\"",
+                          "\"faces_dropped\": {\"degenerate\": 0, \"non_manifold\": 0}"})
+    EXPECT_NE(json.find(key), std::string::npos) << key << " in " << json;
+}
+
+TEST(cli, same_inputs_give_byte_identical_files) {
+  if (!fs::exists(kTriceratops)) GTEST_SKIP() << "run samples/fetch-meshes.sh";
+  const std::string a = inkline::test::fresh_dir("cli-det-a"), b = inkline::test::fresh_dir("cli-det-b");
+  ASSERT_EQ(run(kIssueCommand, a).code, 0);
+  ASSERT_EQ(run(kIssueCommand, b).code, 0);
+  for (const char* f : {"t.svg", "t.pdf", "t.png"})
+    EXPECT_TRUE(slurp(a + "/" + f) == slurp(b + "/" + f)) << f << " differs between runs";
+}
+
+TEST(cli, help_and_version) {
+  const std::string dir = inkline::test::fresh_dir("cli-help");
+  Run r = run("--help", dir);
+  EXPECT_EQ(r.code, 0);
+  EXPECT_NE(r.output.find("inkline render"), std::string::npos);
+  r = run("render --help", dir);
+  EXPECT_EQ(r.code, 0);
+  EXPECT_NE(r.output.find("--id-scale"), std::string::npos);
+  EXPECT_EQ(run("--version", dir).code, 0);
+}
+
+// Each bad input: exit 2, one line naming the file and the problem, no output file, and a
+// file that was already there is left as it was.
+struct BadCase {
+  const char* name;
+  const char* file;      // written into the test folder
+  const char* content;
+  const char* args;      // after "render"
+  const char* expected;  // part of the message
+};
+
+class cli_bad_input : public testing::TestWithParam<BadCase> {};
+
+TEST_P(cli_bad_input, clear_message_exit_2_no_output) {
+  const BadCase& c = GetParam();
+  const std::string dir = inkline::test::fresh_dir(std::string("cli-bad-") + c.name);
+  if (*c.file) write(dir + "/" + c.file, c.content);
+  write(dir + "/out.svg", "old");  // what the user had
+  const Run r = run(std::string("render ") + c.args, dir);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("inkline: "), std::string::npos) << r.output;
+  if (*c.file) EXPECT_NE(r.output.find(c.file), std::string::npos) << "names the file: " << r.output;
+  EXPECT_NE(r.output.find(c.expected), std::string::npos) << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one line: " << r.output;
+  EXPECT_EQ(slurp(dir + "/out.svg"), "old");
+  EXPECT_TRUE(no_files_but(dir, {c.file, "out.svg"})) << "no partial output";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    cases, cli_bad_input,
+    testing::Values(
+        BadCase{"nan", "nan.off", "OFF\n3 1 0\n0 0 0\nnan 1 0\n0 0 1\n3 0 1 2\n",
+                "nan.off -o out.svg -o out.png", "non-finite"},
+        BadCase{"empty", "empty.off", "", "empty.off -o out.svg", "empty.off"},
+        BadCase{"truncated", "cut.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n",
+                "cut.off -o out.svg", "truncated"},
+        BadCase{"missing", "", "", "nowhere.off -o out.svg", "nowhere.off"},
+        BadCase{"scene_attr", "s.xml",
+                "<inkline>\n  <mesh file=\"m.off\" fit=\"true\" colour=\"red\"/>\n</inkline>\n",
+                "s.xml -o out.svg", "colour"},
+        BadCase{"bad_format", "", "", "x.off -o out.bmp", "out.bmp"},
+        BadCase{"bad_option", "", "", "x.off --fov 200 -o out.svg", "--fov"}),
+    [](const testing::TestParamInfo<BadCase>& i) { return std::string(i.param.name); });
+
+// The output folder cannot be made (its parent is a file): exit 2, message names the path,
+// and no other output (e.g. a second -o target) is left half-done.
+TEST(cli, unwritable_output_folder) {
+  if (!fs::exists(kTriceratops)) GTEST_SKIP() << "run samples/fetch-meshes.sh";
+  const std::string dir = inkline::test::fresh_dir("cli-unwritable");
+  write(dir + "/blocker", "a file, not a folder");
+  const Run r = run("render '" + kTriceratops + "' -o blocker/t.svg", dir);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("blocker/t.svg"), std::string::npos) << r.output;
+  EXPECT_TRUE(no_files_but(dir, {"blocker"}));
+}
+
+// The scene line number is part of the message for scene errors.
+TEST(cli, scene_errors_name_the_line) {
+  const std::string dir = inkline::test::fresh_dir("cli-scene-line");
+  write(dir + "/s.xml", "<inkline>\n\n  <camera fov=\"abc\"/>\n</inkline>\n");
+  const Run r = run("render s.xml -o out.svg", dir);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("s.xml:3"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("fov"), std::string::npos) << r.output;
+}
