@@ -16,14 +16,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Run {
+struct CliRun {
   int code = -1;
   std::string output;  // stdout and stderr
 };
 
-Run run(const std::string& args, const std::string& cwd) {
+CliRun run(const std::string& args, const std::string& cwd) {
   const std::string cmd = "cd '" + cwd + "' && '" INKLINE_BINARY "' " + args + " 2>&1";
-  Run r;
+  CliRun r;
   FILE* p = popen(cmd.c_str(), "r");
   std::array<char, 4096> buf;
   size_t n;
@@ -61,7 +61,7 @@ bool no_files_but(const std::string& dir, const std::vector<std::string>& allowe
 TEST(cli, issue_command_writes_svg_pdf_png_and_stats) {
   if (!fs::exists(kTriceratops)) GTEST_SKIP() << "run samples/fetch-meshes.sh";
   const std::string dir = inkline::test::fresh_dir("cli-issue");
-  const Run r = run(kIssueCommand, dir);
+  const CliRun r = run(kIssueCommand, dir);
   ASSERT_EQ(r.code, 0) << r.output;
   for (const char* f : {"t.svg", "t.pdf", "t.png", "t.json"}) {
     EXPECT_TRUE(fs::exists(dir + "/" + f)) << f;
@@ -100,7 +100,7 @@ TEST(cli, same_inputs_give_byte_identical_files) {
 
 TEST(cli, help_and_version) {
   const std::string dir = inkline::test::fresh_dir("cli-help");
-  Run r = run("--help", dir);
+  CliRun r = run("--help", dir);
   EXPECT_EQ(r.code, 0);
   EXPECT_NE(r.output.find("inkline render"), std::string::npos);
   r = run("render --help", dir);
@@ -126,7 +126,7 @@ TEST_P(cli_bad_input, clear_message_exit_2_no_output) {
   const std::string dir = inkline::test::fresh_dir(std::string("cli-bad-") + c.name);
   if (*c.file) write(dir + "/" + c.file, c.content);
   write(dir + "/out.svg", "old");  // what the user had
-  const Run r = run(std::string("render ") + c.args, dir);
+  const CliRun r = run(std::string("render ") + c.args, dir);
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("inkline: "), std::string::npos) << r.output;
   if (*c.file) EXPECT_NE(r.output.find(c.file), std::string::npos) << "names the file: " << r.output;
@@ -158,7 +158,7 @@ TEST(cli, unwritable_output_folder) {
   if (!fs::exists(kTriceratops)) GTEST_SKIP() << "run samples/fetch-meshes.sh";
   const std::string dir = inkline::test::fresh_dir("cli-unwritable");
   write(dir + "/blocker", "a file, not a folder");
-  const Run r = run("render '" + kTriceratops + "' -o blocker/t.svg", dir);
+  const CliRun r = run("render '" + kTriceratops + "' -o blocker/t.svg", dir);
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("blocker/t.svg"), std::string::npos) << r.output;
   EXPECT_TRUE(no_files_but(dir, {"blocker"}));
@@ -168,7 +168,7 @@ TEST(cli, unwritable_output_folder) {
 TEST(cli, scene_errors_name_the_line) {
   const std::string dir = inkline::test::fresh_dir("cli-scene-line");
   write(dir + "/s.xml", "<inkline>\n\n  <camera fov=\"abc\"/>\n</inkline>\n");
-  const Run r = run("render s.xml -o out.svg", dir);
+  const CliRun r = run("render s.xml -o out.svg", dir);
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("s.xml:3"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("fov"), std::string::npos) << r.output;
