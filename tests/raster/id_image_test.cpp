@@ -1,0 +1,71 @@
+#include "raster/id_image.h"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "scene/procedural_mesh.h"
+#include "silhouette/detect_edges.h"
+#include "support/scenes.h"
+
+using namespace inkline;
+using namespace inkline::test;
+
+// Every pixel holds 0, a face ID or a feature ID; the cube from a corner shows exactly its
+// 6 front triangles and its 9 feature edges, and the background at the corners.
+TEST(id_image, cube_ids_are_exact) {
+  const MeshGeometry g = geometry_of({{make_cube(1.0)}});
+  const Camera cam = look_at(g, {2.5, -2.5, 1.8});
+  const DetectedEdges d = detect_edges(g, cam);
+  IdRenderer r(g);
+  const IdImage img = r.render(cam, g, d.features, 1.0);
+  ASSERT_EQ(img.width, 512);
+  ASSERT_EQ(img.n_faces, 12u);
+  std::set<uint32_t> faces, features;
+  for (uint32_t id : img.ids) {
+    ASSERT_LE(id, img.n_faces + d.features.size()) << "not an ID of this scene";
+    if (id == 0) continue;
+    (img.is_feature(id) ? features : faces).insert(id);
+  }
+  EXPECT_EQ(faces.size(), 6u);
+  EXPECT_EQ(features.size(), 9u);
+  EXPECT_EQ(img.at(0, 0), IdImage::kBackground);
+  EXPECT_EQ(img.at(511, 511), IdImage::kBackground);
+  EXPECT_EQ(img.at(-1, 5), IdImage::kBackground);  // outside reads as background
+  // Front faces are the ones seen.
+  for (uint32_t id : faces) EXPECT_TRUE(is_front_facing(cam, g.face_normals[id - 1], g.positions[g.faces[id - 1][0]]));
+}
+
+// The edges of the cube's hidden back faces, drawn as features, never win over the front
+// faces; the front creases do.
+TEST(id_image, hidden_edges_lose_the_depth_test) {
+  const MeshGeometry g = geometry_of({{make_cube(1.0)}});
+  const Camera cam = look_at(g, {2.5, -2.5, 1.8});
+  // Every edge as a feature: the 3 edges meeting at the hidden corner must not show.
+  std::vector<FeatureEdge> all;
+  for (uint32_t i = 0; i < g.n_edges(); ++i) all.push_back({i, EdgeKind::Crease});
+  IdRenderer r(g);
+  const IdImage img = r.render(cam, g, all, 1.0);
+  std::set<uint32_t> shown;
+  for (uint32_t id : img.ids)
+    if (img.is_feature(id)) shown.insert(all[img.feature_index(id)].edge);
+  const glm::dvec3 hidden_corner(-0.5, 0.5, -0.5);  // farthest from the eye
+  for (uint32_t e : shown) {
+    EXPECT_NE(g.positions[g.edges[e].v0], hidden_corner);
+    EXPECT_NE(g.positions[g.edges[e].v1], hidden_corner);
+  }
+  EXPECT_GE(shown.size(), 9u);  // outline and front creases (and front diagonals)
+}
+
+// id-scale K renders K times the output size and keeps the scale for mapping back.
+TEST(id_image, id_scale_sets_resolution) {
+  const MeshGeometry g = geometry_of({{make_cube(1.0)}});
+  Camera cam = look_at(g, {2.5, -2.5, 1.8}, glm::dvec3(0.0), 300, 200);
+  IdRenderer r(g);
+  const IdImage half = r.render(cam, g, {}, 0.5);
+  EXPECT_EQ(half.width, 150);
+  EXPECT_EQ(half.height, 100);
+  const IdImage twice = r.render(cam, g, {}, 2.0);
+  EXPECT_EQ(twice.width, 600);
+  EXPECT_DOUBLE_EQ(twice.scale_y, 2.0);
+}
