@@ -32,7 +32,7 @@ struct IdImage {
 /// later frames redraw without re-uploading. Uses the process-wide OSMesa context.
 class IdRenderer {
  public:
-  explicit IdRenderer(const MeshGeometry& g);
+  explicit IdRenderer(const MeshGeometry& g);  // uploads g and compiles the shaders
   ~IdRenderer();
   IdRenderer(const IdRenderer&) = delete;
   IdRenderer& operator=(const IdRenderer&) = delete;
