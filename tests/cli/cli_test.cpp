@@ -129,7 +129,9 @@ TEST_P(cli_bad_input, clear_message_exit_2_no_output) {
   const CliRun r = run(std::string("render ") + c.args, dir);
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("inkline: "), std::string::npos) << r.output;
-  if (*c.file) EXPECT_NE(r.output.find(c.file), std::string::npos) << "names the file: " << r.output;
+  if (*c.file) {
+    EXPECT_NE(r.output.find(c.file), std::string::npos) << "names the file: " << r.output;
+  }
   EXPECT_NE(r.output.find(c.expected), std::string::npos) << r.output;
   EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one line: " << r.output;
   EXPECT_EQ(slurp(dir + "/out.svg"), "old");
