@@ -55,9 +55,7 @@ TEST(write_frame, svg_is_in_pixels_and_leaves_no_temporary) {
   EXPECT_NE(svg.find("height=\"20px\""), std::string::npos);
   EXPECT_NE(svg.find("viewBox=\"0 0 40 20\""), std::string::npos);
   EXPECT_NE(svg.find("M 1 2 L 30.5 15.25"), std::string::npos) << svg;
-  size_t files = 0;
-  for (auto& e : fs::directory_iterator(dir + "/sub")) files += 1 + 0 * e.path().size();
-  EXPECT_EQ(files, 1u);
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir + "/sub"), fs::directory_iterator{}), 1);
 }
 
 TEST(write_frame, pdf_and_png_are_byte_identical_across_writes) {
