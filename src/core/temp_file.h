@@ -25,7 +25,7 @@ class TempFile {
 /// Creates the parent folders of path; throws InputError naming path when it cannot.
 void make_parent_folders(const std::string& path);
 
-/// Writes text to path through a TempFile (parent folders created).
+/// Writes text (or any bytes) to path through a TempFile (parent folders created).
 void write_text_file(const std::string& path, const std::string& text);
 
 }  // namespace inkline
