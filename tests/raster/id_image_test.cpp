@@ -77,3 +77,44 @@ TEST(id_image, id_scale_sets_resolution) {
   EXPECT_EQ(twice.width, 600);
   EXPECT_DOUBLE_EQ(twice.scale_y, 2.0);
 }
+
+// More than 2^24 faces: IDs use all four bytes and stay exact. 16.8 million triangles of a
+// grid lie outside the view (clipped cheaply); the two triangles after them, whose IDs are
+// above 2^24, cover the view and must read back as exactly those IDs.
+TEST(id_image, ids_above_2_to_the_24_are_exact) {
+  const int n = 2897;  // 2 n² = 16 785 218 > 2^24 = 16 777 216
+  MeshGeometry g;
+  g.positions.reserve(size_t(n + 1) * (n + 1) + 4);
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) g.positions.push_back({100.0 + i * 1e-3, j * 1e-3, 0.0});
+  g.faces.reserve(size_t(2) * n * n + 2);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const uint32_t a = uint32_t(j * (n + 1) + i), b = a + 1, c = a + uint32_t(n + 1) + 1, d = c - 1;
+      g.faces.push_back({a, b, c});
+      g.faces.push_back({a, c, d});
+    }
+  const uint32_t q = uint32_t(g.positions.size());  // a quad filling the view
+  for (glm::dvec3 p : {glm::dvec3(-1, -1, 0), glm::dvec3(1, -1, 0), glm::dvec3(1, 1, 0), glm::dvec3(-1, 1, 0)})
+    g.positions.push_back(p);
+  g.faces.push_back({q, q + 1, q + 2});
+  g.faces.push_back({q, q + 2, q + 3});
+  g.bbox_min = {-1, -1, 0};
+  g.bbox_max = {1, 1, 0};  // the camera frames the quad; the grid is far outside
+
+  Camera cam;
+  cam.eye = {0, 0, 2};
+  cam.target = {0, 0, 0};
+  cam.up = {0, 1, 0};
+  cam.orthographic = true;
+  cam.ortho_height = 1.0;
+  cam.width = cam.height = 16;
+  cam.near_plane = 1.0;
+  cam.far_plane = 3.0;
+  IdRenderer r(g);
+  const IdImage img = r.render(cam, g, {}, 1.0);
+  const uint32_t first = uint32_t(g.faces.size()) - 1;  // ID of the quad's first triangle
+  ASSERT_GT(first, 1u << 24);
+  std::set<uint32_t> seen(img.ids.begin(), img.ids.end());
+  EXPECT_EQ(seen, (std::set<uint32_t>{first, first + 1}));
+}
