@@ -16,7 +16,8 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-add_compile_options(-Wall -Wextra)
+# -Wno-restrict: GCC 12 warns falsely inside std::string's operator+ (GCC bug 105329).
+add_compile_options(-Wall -Wextra $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 if(INKLINE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
@@ -37,7 +38,8 @@ add_subdirectory(src)
 add_subdirectory(export)
 
 # The command-line program.
-add_executable(inkline src/cli/main.cpp src/cli/options.cpp)
+add_executable(inkline src/cli/main.cpp src/cli/options.cpp src/cli/diff_command.cpp
+  src/cli/bench_accuracy.cpp)
 target_link_libraries(inkline PRIVATE inkline_core inkline_export)
 target_compile_definitions(inkline PRIVATE INKLINE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 set_target_properties(inkline PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

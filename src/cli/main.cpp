@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "cli/diff_command.h"
 #include "cli/options.h"
 #include "core/errors.h"
 #include "core/temp_file.h"
@@ -10,6 +11,7 @@
 #include "pipeline/prepare_scene.h"
 #include "pipeline/render_frame.h"
 #include "scene/load_scene.h"
+#include "stylize/scene_styles.h"
 
 namespace fs = std::filesystem;
 using namespace inkline;
@@ -71,6 +73,32 @@ int render(const RenderArgs& args) {
   opt.detect.kinds = scene.lines.kinds;
   opt.detect.crease_angle_deg = scene.lines.crease_angle_deg;
   opt.id_scale = scene.id_scale;
+  opt.style = scene_style_options(scene);  // the scene's <style>s (docs/styles.md)
+  if (!args.style.empty()) {  // --style: the preset for every mesh and kind
+    opt.style.enabled = true;
+    opt.style.styles = style_preset(args.style);
+    opt.style.per_mesh.clear();
+  }
+  opt.style.clean_outlines = args.clean_outlines;
+  if (args.visibility == "exact") opt.visibility_mode = VisibilityMode::Exact;
+  opt.link = scene.link;  // the scene's <link>, then the command line over it
+  if (args.linking) parse_link_mode(args.linking->c_str(), opt.link.mode);
+  if (args.link_angle_deg) opt.link.max_angle_deg = *args.link_angle_deg;
+  if (args.link_gap_px) opt.link.max_gap_px = *args.link_gap_px;
+  if (args.merge_angle_deg) opt.link.merge_angle_deg = *args.merge_angle_deg;
+  if (args.smooth_px) opt.link.smooth_px = *args.smooth_px;
+  opt.hatch.enabled = args.hatch || scene.hatch.enabled;  // the scene's <hatch>, then the flags
+  if (scene.hatch.density) opt.hatch.density = *scene.hatch.density;
+  if (scene.hatch.min_length_px) opt.hatch.min_length_px = *scene.hatch.min_length_px;
+  if (scene.hatch.steps) opt.hatch.steps = *scene.hatch.steps;
+  if (scene.hatch.tolerance) opt.hatch.tolerance = *scene.hatch.tolerance;
+  if (scene.hatch.wiggle_px) opt.hatch.wiggle_px = *scene.hatch.wiggle_px;
+  opt.hatch.light_dir = args.light ? *args.light : scene.light_dir;
+  if (args.hatch_density) opt.hatch.density = *args.hatch_density;
+  if (args.hatch_min_length_px) opt.hatch.min_length_px = *args.hatch_min_length_px;
+  if (args.hatch_steps) opt.hatch.steps = *args.hatch_steps;
+  if (args.hatch_tolerance) opt.hatch.tolerance = *args.hatch_tolerance;
+  if (args.hatch_wiggle_px) opt.hatch.wiggle_px = *args.hatch_wiggle_px;
 
   IdRenderer ids(prepared.geometry);
   FrameResult result = render_frame(prepared.geometry, ids, prepared.camera, opt);
@@ -106,6 +134,9 @@ int render(const RenderArgs& args) {
 
 int main(int argc, char** argv) {
   try {
+    if (argc > 1 && std::string(argv[1]) == "diff") return diff_command(argc - 1, argv + 1);
+    if (argc > 1 && std::string(argv[1]) == "bench-accuracy")
+      return bench_accuracy_command(argc - 1, argv + 1);
     CliCommand cmd = parse_command_line(argc, argv);
     switch (cmd.kind) {
       case CliCommand::Kind::Help: std::cout << kMainHelp; return 0;

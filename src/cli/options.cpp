@@ -1,10 +1,12 @@
 #include "cli/options.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
 
 #include "core/errors.h"
+#include "stylize/style.h"
 
 namespace inkline {
 
@@ -15,6 +17,9 @@ Usage:
   inkline render INPUT [options]
                                render a scene file (.xml) or a mesh (.off .obj .ply .stl)
   inkline render --help        the render options
+  inkline diff A.svg B.svg [--tol PX] [--min R] [--json]
+                               compare two drawings (exit 0 same, 1 different)
+  inkline bench-accuracy [...] the speed / accuracy table of docs/accuracy.md
   inkline --help | --version
 
 Documentation: docs/pipeline.md, docs/scene-format.md. Exit codes: 0 success,
@@ -39,6 +44,32 @@ Lines:
   --lines KINDS       kinds drawn: silhouette,border,crease (default all three)
   --crease-angle DEG  dihedral angle above which an edge is a crease (default 60)
   --id-scale K        ID reference image resolution / output resolution (default 1)
+  --visibility MODE   id (the ID reference image, default) or exact (object space, the
+                      reference of docs/accuracy.md; slower)
+
+Style (docs/styles.md):
+  --style PRESET      draw the lines with a preset style: ink, brush (filled outlines),
+                      sketchy, technical (centerlines); default: the scene's <style>s, or
+                      plain 1.5 px centerlines
+  --clean-outlines    make every outline polygon simple (CGAL Boolean operations), for
+                      cutting plotters and print RIPs
+
+Linking (docs/pipeline.md, "Overlap correction and linking"):
+  --linking MODE      hybrid (overlap correction + image-space linking, default) or naive
+                      (chain edges meeting at mesh vertices, for comparison)
+  --link-angle DEG    largest angle between linked segments, theta_max (default 45)
+  --link-gap PX       largest gap between linked segment ends, D_max (default 2)
+  --merge-angle DEG   segments closer to parallel than this are merged (default 1)
+  --smooth PX         draw each path as cubic Beziers within PX of it (default 0: off)
+
+Hatching (docs/pipeline.md, "Hatching"):
+  --hatch             shade the surfaces with pen strokes matching the Lambert tone (off)
+  --light X,Y,Z       direction towards the infinite light (default: the scene's, -1,1,2)
+  --hatch-density D   stroke density: larger = more, closer strokes (default 1)
+  --hatch-min-length PX  strokes shorter than this are dropped (default 4)
+  --hatch-steps N     1 px steps from the centre point along the stroke, each way (default 10)
+  --hatch-tolerance T stop when the largest tone difference (0-255) is below T (default 24)
+  --hatch-wiggle PX   displacement of the Bezier control points (default 1)
 
 Output:
   -o PATTERN          output file; format from the extension (.svg .pdf .png); #### is the
@@ -127,6 +158,47 @@ CliCommand parse_command_line(int argc, char** argv) {
       if (*r.id_scale <= 0 || *r.id_scale > 64) bad(a, "must be greater than 0 and at most 64");
     } else if (a == "-o" || a == "--output") r.outputs.push_back(value(a));
     else if (a == "--stats") r.stats_path = value(a);
+    else if (a == "--visibility") {
+      r.visibility = value(a);
+      if (r.visibility != "id" && r.visibility != "exact") bad(a, "expected 'id' or 'exact', got '" + r.visibility + "'");
+    }
+    else if (a == "--style") {
+      r.style = value(a);
+      const auto& names = style_preset_names();
+      if (std::find(names.begin(), names.end(), r.style) == names.end())
+        bad(a, "unknown preset '" + r.style + "' (ink, brush, sketchy, technical)");
+    } else if (a == "--clean-outlines") r.clean_outlines = true;
+    else if (a == "--linking") {
+      r.linking = value(a);
+      if (*r.linking != "hybrid" && *r.linking != "naive") bad(a, "expected 'hybrid' or 'naive', got '" + *r.linking + "'");
+    } else if (a == "--link-angle" || a == "--merge-angle") {
+      const double v = parse_number(a, value(a));
+      if (!(v > 0 && v <= 180)) bad(a, "must be greater than 0 and at most 180 degrees");
+      (a == "--link-angle" ? r.link_angle_deg : r.merge_angle_deg) = v;
+    } else if (a == "--link-gap" || a == "--smooth") {
+      const double v = parse_number(a, value(a));
+      if (v < 0 || v > 1000) bad(a, "must be between 0 and 1000 px");
+      (a == "--link-gap" ? r.link_gap_px : r.smooth_px) = v;
+    }
+    else if (a == "--hatch") r.hatch = true;
+    else if (a == "--light") {
+      r.light = parse_vec3(a, value(a));
+      if (glm::length(*r.light) == 0.0) bad(a, "the light direction is zero");
+    } else if (a == "--hatch-density") {
+      r.hatch_density = parse_number(a, value(a));
+      if (!(*r.hatch_density > 0 && *r.hatch_density <= 100)) bad(a, "must be greater than 0 and at most 100");
+    } else if (a == "--hatch-min-length" || a == "--hatch-wiggle") {
+      const double v = parse_number(a, value(a));
+      if (v < 0 || v > 1000) bad(a, "must be between 0 and 1000 px");
+      (a == "--hatch-min-length" ? r.hatch_min_length_px : r.hatch_wiggle_px) = v;
+    } else if (a == "--hatch-tolerance") {
+      r.hatch_tolerance = parse_number(a, value(a));
+      if (!(*r.hatch_tolerance > 0 && *r.hatch_tolerance <= 255)) bad(a, "must be greater than 0 and at most 255");
+    } else if (a == "--hatch-steps") {
+      const double v = parse_number(a, value(a));
+      if (v != std::floor(v) || v < 1 || v > 10000) bad(a, "must be a whole number from 1 to 10000");
+      r.hatch_steps = int(v);
+    }
     else if (a == "-q" || a == "--quiet") r.quiet = true;
     else if (!a.empty() && a[0] == '-') throw InputError("unknown option '" + a + "' (see inkline render --help)");
     else if (r.input.empty()) r.input = a;

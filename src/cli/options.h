@@ -19,7 +19,18 @@ struct RenderArgs {
   bool fit = false;
   std::vector<std::string> outputs;  // -o patterns; replace the scene's when given
   std::string stats_path;            // --stats FILE.json
+  std::string visibility;            // --visibility id|exact; empty = id (the default)
+  std::string style;                 // --style ink|brush|sketchy|technical; empty = the scene's
+  bool clean_outlines = false;       // --clean-outlines: simple outline polygons (CGAL)
   bool quiet = false;
+  // Linking (docs/pipeline.md, "Overlap correction and linking"); unset = the scene's, or LinkOptions' defaults.
+  std::optional<std::string> linking;  // --linking hybrid|naive
+  std::optional<double> link_angle_deg, link_gap_px, merge_angle_deg, smooth_px;
+  // Hatching (docs/pipeline.md "Hatching"); unset = HatchOptions' defaults.
+  bool hatch = false;                  // --hatch
+  std::optional<double> hatch_density, hatch_min_length_px, hatch_tolerance, hatch_wiggle_px;
+  std::optional<int> hatch_steps;      // --hatch-steps N
+  std::optional<glm::dvec3> light;     // --light X,Y,Z: direction towards the light
 };
 
 struct CliCommand {

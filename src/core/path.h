@@ -1,5 +1,6 @@
 #pragma once
 // A chain of segments that forms one continuous image-space curve (hybrid paper §5).
+#include <cstdint>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -13,6 +14,7 @@ struct Path {
   std::vector<double> depth;       // NDC depth per point (same size as points)
   bool closed = false;
   EdgeKind kind = EdgeKind::None;  // union of the kinds of its segments
+  uint32_t mesh = 0;               // scene mesh index (MeshGeometry::edge_mesh of its edges)
 };
 
 }  // namespace inkline

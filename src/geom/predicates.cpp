@@ -44,4 +44,33 @@ bool polygon_is_simple(const std::vector<glm::dvec2>& polygon) {
   return CGAL::is_simple_2(pts.begin(), pts.end(), K());
 }
 
+int dot_sign(glm::dvec2 o, glm::dvec2 p, glm::dvec2 q) {
+  switch (CGAL::angle(pt(p), pt(o), pt(q))) {
+    case CGAL::ACUTE: return 1;
+    case CGAL::OBTUSE: return -1;
+    default: return 0;
+  }
+}
+
+bool projects_strictly_inside(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b) {
+  if (a == b) return false;
+  return CGAL::angle(pt(p), pt(a), pt(b)) == CGAL::ACUTE &&
+         CGAL::angle(pt(p), pt(b), pt(a)) == CGAL::ACUTE;
+}
+
+bool projects_inside_closed(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b) {
+  return CGAL::angle(pt(p), pt(a), pt(b)) != CGAL::OBTUSE &&
+         CGAL::angle(pt(p), pt(b), pt(a)) != CGAL::OBTUSE;
+}
+
+bool segments_overlap_collinearly(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c, glm::dvec2 d) {
+  if (a == b || c == d) return false;
+  if (!CGAL::collinear(pt(a), pt(b), pt(c)) || !CGAL::collinear(pt(a), pt(b), pt(d))) return false;
+  // On one line: the pieces share positive length when an endpoint of one lies strictly
+  // inside the other, or when both have the same two endpoints.
+  return projects_strictly_inside(c, a, b) || projects_strictly_inside(d, a, b) ||
+         projects_strictly_inside(a, c, d) || projects_strictly_inside(b, c, d) ||
+         (a == c && b == d) || (a == d && b == c);
+}
+
 }  // namespace inkline::geom

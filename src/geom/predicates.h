@@ -29,4 +29,21 @@ bool segments_cross_properly(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c, glm::dvec
 /// non-adjacent edges meet, adjacent edges meet only at their shared vertex.
 bool polygon_is_simple(const std::vector<glm::dvec2>& polygon);
 
+/// Sign (-1, 0, 1) of dot(p - o, q - o), decided exactly: whether p lies behind, level
+/// with or ahead of o seen along o -> q.
+int dot_sign(glm::dvec2 o, glm::dvec2 p, glm::dvec2 q);
+
+/// Whether the projection of p onto the line through a and b falls strictly between a and b,
+/// i.e. dot(p - a, b - a) > 0 and dot(p - b, a - b) > 0, decided exactly. False when a == b.
+bool projects_strictly_inside(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b);
+
+/// Whether the projection of p onto the line through a and b falls in the closed range
+/// [a, b] (both dot products >= 0, decided exactly).
+bool projects_inside_closed(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b);
+
+/// Whether the closed segments [a, b] and [c, d] lie on one line and share a piece of
+/// positive length (touching at one point is not an overlap). Degenerate segments never
+/// overlap.
+bool segments_overlap_collinearly(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c, glm::dvec2 d);
+
 }  // namespace inkline::geom

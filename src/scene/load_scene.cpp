@@ -354,11 +354,22 @@ std::string resolve_mesh_path(const std::string& scene_file, const std::string& 
   return (std::filesystem::path(scene_file).parent_path() / p).lexically_normal().string();
 }
 
+/// style="NAME" silhouette-style= border-style= crease-style= (docs/styles.md).
+void read_style_choice(ElementReader& r, StyleChoice& c) {
+  for (auto [attr, field] : {std::pair{"style", &c.all}, {"silhouette-style", &c.silhouette},
+                             {"border-style", &c.border}, {"crease-style", &c.crease}})
+    if (const std::optional<std::string> v = r.take(attr)) {
+      if (trim(*v).empty()) r.fail(attr, "must not be empty");
+      *field = trim(*v);
+    }
+}
+
 /// <mesh file="…" fit="true|false"> transforms… </mesh>
 void read_mesh(ElementReader& r, Scene& scene) {
   SceneMesh mesh;
   mesh.file = resolve_mesh_path(scene.source, r.require("file"));
   mesh.fit = r.boolean("fit", mesh.fit);
+  read_style_choice(r, mesh.style);
   read_children(r, kTransformElements, mesh.transform);
   if (glm::determinant(glm::dmat3(mesh.transform)) <= 0.0)
     r.fail("its transform mirrors or flattens the mesh (determinant <= 0): "
@@ -419,8 +430,50 @@ void read_lines(ElementReader& r, Scene& scene) {
                       "none, got '" + *kinds + "'");
   }
   scene.lines.crease_angle_deg = r.number("crease-angle", scene.lines.crease_angle_deg);
+  read_style_choice(r, scene.lines.style);
   check_range(r, "crease-angle", scene.lines.crease_angle_deg, kMinCreaseDeg, kMaxCreaseDeg,
               false, " degrees");
+  no_children(r);
+}
+
+/// <link mode="hybrid" angle="45" gap="2" merge-angle="1" smooth="0"/> (docs/pipeline.md)
+void read_link(ElementReader& r, Scene& scene) {
+  LinkOptions& l = scene.link;
+  if (const std::optional<std::string> mode = r.take("mode"))
+    if (!parse_link_mode(mode->c_str(), l.mode))
+      r.fail("mode", "expected hybrid or naive, got '" + *mode + "'");
+  l.max_angle_deg = r.number("angle", l.max_angle_deg);
+  l.max_gap_px = r.number("gap", l.max_gap_px);
+  l.merge_angle_deg = r.number("merge-angle", l.merge_angle_deg);
+  l.smooth_px = r.number("smooth", l.smooth_px);
+  check_range(r, "angle", l.max_angle_deg, 0.0, 180.0, false, " degrees");
+  check_range(r, "merge-angle", l.merge_angle_deg, 0.0, 180.0, false, " degrees");
+  check_range(r, "gap", l.max_gap_px, 0.0, 1000.0, false, " px");
+  check_range(r, "smooth", l.smooth_px, 0.0, 1000.0, false, " px");
+  no_children(r);
+}
+
+/// <hatch enabled="true" density="1" min-length="4" steps="10" tolerance="24" wiggle="1"/>:
+/// pen-and-ink hatching; absent attributes keep HatchOptions' defaults.
+void read_hatch(ElementReader& r, Scene& scene) {
+  SceneHatch& h = scene.hatch;
+  h.enabled = r.boolean("enabled", h.enabled);
+  auto optional_number = [&r](const char* attr, std::optional<double>& v, double lo, double hi,
+                              bool open, const std::string& unit) {
+    if (!r.take(attr)) return;
+    v = r.number(attr, 0.0);
+    check_range(r, attr, *v, lo, hi, open, unit);
+  };
+  optional_number("density", h.density, 0.0, 100.0, false, "");
+  if (h.density && *h.density == 0.0) r.fail("density", "must be greater than 0");
+  optional_number("min-length", h.min_length_px, 0.0, 1000.0, false, " px");
+  optional_number("tolerance", h.tolerance, 0.0, 255.0, false, " tone levels");
+  if (h.tolerance && *h.tolerance == 0.0) r.fail("tolerance", "must be greater than 0");
+  optional_number("wiggle", h.wiggle_px, 0.0, 1000.0, false, " px");
+  std::optional<double> steps;
+  optional_number("steps", steps, 1.0, 10000.0, false, "");
+  if (steps && *steps != std::floor(*steps)) r.fail("steps", "must be a whole number");
+  if (steps) h.steps = int(*steps);
   no_children(r);
 }
 
@@ -491,13 +544,91 @@ void read_output(ElementReader& r, Scene& scene) {
   read_children(r, kOutputElements, scene);
 }
 
+/// <style name preset mode width color opacity taper taper-length flare wiggle-… alpha-fade
+/// texture depth-cue distance-cue max-spacing miter-limit/> (docs/styles.md): a named style,
+/// from a preset (per kind) or the plain line, with the attributes set for every kind.
+void read_style(ElementReader& r, Scene& scene) {
+  const std::string name = r.require("name");
+  if (scene.styles.count(name)) r.fail("name", "style '" + name + "' is defined twice");
+  const std::optional<std::string> preset = r.take("preset");
+  KindStyles k = KindStyles::all(Style{});
+  if (preset) {
+    const auto& names = style_preset_names();
+    if (std::find(names.begin(), names.end(), trim(*preset)) == names.end())
+      r.fail("preset", "expected ink, brush, sketchy or technical, got '" + *preset + "'");
+    k = style_preset(trim(*preset));
+  }
+  auto file = [&](const char* attr) -> std::optional<std::string> {
+    const std::optional<std::string> v = r.take(attr);
+    if (!v) return std::nullopt;
+    if (trim(*v).empty()) r.fail(attr, "must not be empty");
+    return resolve_mesh_path(scene.source, trim(*v));
+  };
+  auto unit = [&](const char* attr, double& field) {
+    field = r.number(attr, field);
+    check_range(r, attr, field, 0.0, 1.0, false, "");
+  };
+  auto positive = [&](const char* attr, double& field, bool zero_ok) {
+    field = r.number(attr, field);
+    if (field < 0.0 || (!zero_ok && field == 0.0)) r.fail(attr, zero_ok ? "must not be negative" : "must be positive");
+  };
+  const std::optional<std::string> mode = r.take("mode");
+  const std::optional<std::string> taper = r.take("taper");
+  const std::optional<std::string> flare = r.take("flare");
+  const std::optional<std::string> color = r.take("color");
+  const bool has_width = !r.node().attribute("width").empty();
+  const std::optional<std::string> wiggle_file = file("wiggle-file");
+  const std::optional<std::string> texture = file("texture");
+  for (Style* s : {&k.silhouette, &k.border, &k.crease}) {
+    s->name = name;
+    if (mode) s->mode = trim(*mode) == "centerline" ? StrokeMode::Centerline : StrokeMode::Outline;
+    if (has_width) s->width_px = r.number("width", s->width_px);
+    if (taper) s->taper = trim(*taper) == "inside" ? TaperMode::Inside
+                          : trim(*taper) == "extend" ? TaperMode::Extend : TaperMode::None;
+    if (flare) s->flare = trim(*flare) == "forward" ? FlareMode::Forward
+                          : trim(*flare) == "symmetric" ? FlareMode::Symmetric : FlareMode::None;
+    positive("taper-length", s->taper_length_px, true);
+    positive("wiggle-amplitude", s->wiggle_amplitude_px, true);
+    positive("wiggle-period", s->wiggle_period_px, false);
+    unit("wiggle-width", s->wiggle_width);
+    unit("alpha-fade", s->alpha_fade);
+    unit("depth-cue", s->depth_cue);
+    s->distance_cue = r.boolean("distance-cue", s->distance_cue);
+    positive("max-spacing", s->max_spacing_px, false);
+    s->miter_limit = r.number("miter-limit", s->miter_limit);
+    if (s->miter_limit < 1.0) r.fail("miter-limit", "must be at least 1");
+    if (color) {
+      const std::vector<double> c = r.numbers("color", 0, *color);
+      if (c.size() != 3 && c.size() != 4) r.fail("color", "expected R,G,B or R,G,B,A from 0 to 1");
+      for (double v : c)
+        if (v < 0.0 || v > 1.0) r.fail("color", "components must be from 0 to 1");
+      s->color = {c[0], c[1], c[2], c.size() == 4 ? c[3] : 1.0};
+    }
+    if (wiggle_file) s->wiggle_file = *wiggle_file, s->wiggle_pattern.clear();
+    if (texture) s->texture_file = *texture, s->texture_alpha.clear();
+    load_style_files(*s);
+  }
+  if (mode && trim(*mode) != "outline" && trim(*mode) != "centerline")
+    r.fail("mode", "expected outline or centerline, got '" + *mode + "'");
+  if (taper && trim(*taper) != "none" && trim(*taper) != "inside" && trim(*taper) != "extend")
+    r.fail("taper", "expected none, inside or extend, got '" + *taper + "'");
+  if (flare && trim(*flare) != "none" && trim(*flare) != "forward" && trim(*flare) != "symmetric")
+    r.fail("flare", "expected none, forward or symmetric, got '" + *flare + "'");
+  if (has_width && !(k.silhouette.width_px > 0.0)) r.fail("width", "must be positive");
+  scene.styles[name] = k;
+  no_children(r);
+}
+
 /// The elements inside <inkline>.
 const ElementTable<Scene> kSceneElements = {
     {"mesh", {read_mesh, true}},
     {"camera", {read_camera, false}},
     {"light", {read_light, false}},
     {"lines", {read_lines, false}},
+    {"link", {read_link, false}},
     {"output", {read_output, false}},
+    {"style", {read_style, true}},
+    {"hatch", {read_hatch, false}},
 };
 
 // ---------------------------------------------------------------------------------------

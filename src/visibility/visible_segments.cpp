@@ -88,6 +88,7 @@ VisibleSegments visible_segments(const IdImage& img, const MeshGeometry& g, cons
                                                : glm::dvec2(0.0);
     const int n = std::max(1, int(std::ceil(len / tol::kScanStepPx)));
     const double ds = (s1 - s0) / n;
+    const double slack = len > 0.0 ? tol::kLineEndSlackPx / len * (s1 - s0) : 0.0;  // in s
 
     // Scan: at each sample, look at the point and along the perpendicular; `found` gets the
     // other feature edges seen there.
@@ -121,8 +122,12 @@ VisibleSegments visible_segments(const IdImage& img, const MeshGeometry& g, cons
       if (vis || run_start < 0) continue;
       const int i0 = run_start, i1 = i - 1;
       run_start = -1;
-      const double sa = i0 == 0 ? s0 : s0 + ds * (i0 - 0.5);
-      const double sb = i1 == n ? s1 : s0 + ds * (i1 + 0.5);
+      // Ends: on the edge's end (or clip point) when the run reaches it, or stops within
+      // the rasterization slack of the edge's true end; else half a step beyond the run.
+      const bool reaches_start = i0 == 0 || (t0 == 0.0 && s0 == 0.0 && ds * i0 <= slack);
+      const bool reaches_end = i1 == n || (t1 == 1.0 && s1 == 1.0 && ds * (n - i1) <= slack);
+      const double sa = reaches_start ? s0 : s0 + ds * (i0 - 0.5);
+      const double sb = reaches_end ? s1 : s0 + ds * (i1 + 0.5);
       Segment seg;
       seg.a = (a + d * sa) / glm::dvec2(img.scale_x, img.scale_y);
       seg.b = (a + d * sb) / glm::dvec2(img.scale_x, img.scale_y);

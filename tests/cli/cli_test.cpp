@@ -76,11 +76,15 @@ TEST(cli, issue_command_writes_svg_pdf_png_and_stats) {
   EXPECT_STREQ(svg.attribute("viewBox").value(), "0 0 512 512");
   size_t paths = 0;
   for (auto p : doc.select_nodes("//path")) paths += p.node().attribute("d") ? 1 : 0;
-  EXPECT_GT(paths, 300u);
+  // One SVG path per linked path, as the stats count them.
+  const std::string json = slurp(dir + "/t.json");
+  const size_t at = json.find("\"paths\": ");
+  ASSERT_NE(at, std::string::npos) << json;
+  EXPECT_EQ(paths, std::stoul(json.substr(at + 9)));
+  EXPECT_GT(paths, 50u);
   EXPECT_EQ(slurp(dir + "/t.pdf").rfind("%PDF-", 0), 0u);
   EXPECT_EQ(slurp(dir + "/t.png").substr(1, 3), "PNG");
   // The stats have the documented shape.
-  const std::string json = slurp(dir + "/t.json");
   for (const char* key : {"\"frames\"", "\"frame\": 1", "\"load\"", "\"detect\"", "\"id_image\"",
                           "\"visibility\"", "\"export\"", "\"total\"", "\"faces\": 5660",
                           "\"edges\": 8490", "\"silhouette_edges\": 771", "\"border_edges\": 0",

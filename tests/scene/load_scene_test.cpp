@@ -281,5 +281,33 @@ TEST(load_scene, crlf_line_numbers) {
   EXPECT_NE(scene_error(path).find(path + ":4: "), std::string::npos) << scene_error(path);
 }
 
+TEST(load_scene, hatch_element) {
+  const Scene s = load_scene(write_scene(R"(<inkline><mesh file="m.off"/>
+<hatch enabled="true" density="2.5" min-length="6" steps="7" tolerance="12" wiggle="0.5"/>
+</inkline>)"));
+  EXPECT_TRUE(s.hatch.enabled);
+  EXPECT_EQ(s.hatch.density, 2.5);
+  EXPECT_EQ(s.hatch.min_length_px, 6.0);
+  EXPECT_EQ(s.hatch.steps, 7);
+  EXPECT_EQ(s.hatch.tolerance, 12.0);
+  EXPECT_EQ(s.hatch.wiggle_px, 0.5);
+  // Absent: off, every field unset (HatchOptions' defaults apply).
+  const Scene d = load_scene(write_scene(R"(<inkline><mesh file="m.off"/><hatch/></inkline>)"));
+  EXPECT_FALSE(d.hatch.enabled);
+  EXPECT_FALSE(d.hatch.density || d.hatch.min_length_px || d.hatch.steps || d.hatch.tolerance ||
+               d.hatch.wiggle_px);
+  // Bad values name the attribute and the element.
+  for (const auto& [xml, what] : std::vector<std::pair<std::string, std::string>>{
+           {R"(<hatch density="0"/>)", "attribute 'density' of <hatch>"},
+           {R"(<hatch steps="2.5"/>)", "attribute 'steps' of <hatch>"},
+           {R"(<hatch steps="0"/>)", "attribute 'steps' of <hatch>"},
+           {R"(<hatch tolerance="300"/>)", "attribute 'tolerance' of <hatch>"},
+           {R"(<hatch enabled="yes"/>)", "attribute 'enabled' of <hatch>"},
+           {R"(<hatch colour="red"/>)", "colour"}}) {
+    const std::string path = write_scene("<inkline><mesh file=\"m.off\"/>" + xml + "</inkline>");
+    EXPECT_NE(scene_error(path).find(what), std::string::npos) << xml << ": " << scene_error(path);
+  }
+}
+
 }  // namespace
 }  // namespace inkline

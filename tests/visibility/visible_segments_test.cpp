@@ -188,6 +188,6 @@ TEST(visible_segments, triceratops_known_counts) {
   auto g = sample_geometry("triceratops");
   if (!g) GTEST_SKIP() << "samples/meshes/triceratops.off missing: run samples/fetch-meshes.sh";
   const FrameResult r = render(*g, foundation_camera(*g));
-  EXPECT_NEAR(r.stats.get_count("edges_in_L"), 400, 8);
-  EXPECT_NEAR(r.stats.get_count("segments"), 435, 10);
+  EXPECT_NEAR(r.stats.get_count("edges_in_L"), 418, 8);
+  EXPECT_NEAR(r.stats.get_count("segments"), 453, 10);
 }

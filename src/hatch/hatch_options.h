@@ -1,0 +1,54 @@
+#pragma once
+// Options of pen-and-ink hatching (pen-and-ink paper §3). The paper gives no numbers; the
+// defaults below are inkline's, chosen on the triceratops at 640×480 (docs/pipeline.md).
+#include <cstddef>
+
+#include <glm/glm.hpp>
+
+#include "raster/tone_image.h"
+
+namespace inkline {
+
+struct HatchOptions {
+  bool enabled = false;                 // --hatch
+  glm::dvec3 light_dir{-1.0, 1.0, 2.0}; // world direction towards the infinite light (Scene::light_dir)
+  ToneOptions tone;                     // tone image: ambient, shadow map
+
+  /// The paper's density parameter: small → strokes spread sparsely, large → densely packed.
+  /// Placement credits each stroke with 255 · pen width / min(density, 1) of ink per px of
+  /// length (stroke_ink): from 1 up that is the ink the pen really lays down, so the blurred
+  /// strokes match the tone and more density cannot add strokes without darkening the
+  /// picture past the tone (tone_error is flat from 1 up); below 1 the picture gets sparser
+  /// and lighter. For more, shorter strokes at the same tone lower `steps`.
+  double density = 1.0;                 // [1]
+  /// Strokes (total distance moved by the search point) shorter than this are dropped.
+  double min_length_px = 4.0;           // [output px]
+  /// Steps of 1 px taken from the centre point along the direction image, each way.
+  int steps = 10;
+  /// Generation stops when the largest value of the difference image is below this.
+  double tolerance = 24.0;              // [tone levels, 0–255]
+  /// The overdraw check: a stroke ends where the subtract image (difference − blurred stroke)
+  /// falls below −overdraw (the illustration would get this much darker than the tone).
+  /// 48: on the triceratops 32 leaves it too light (tone_error 30.8), 64 over-inks a
+  /// uniform grey plane.
+  double overdraw = 48.0;               // [tone levels, 0–255]
+  /// Blur profile: a tent across the virtual stroke of half-width stroke_ink / (255 − tone)
+  /// (the spacing at which parallel strokes match the tone) and peak stroke_ink / half-width,
+  /// so dark → narrow and dark, bright → wide and faint; its half-width is kept within
+  /// [blur_black_px, max_blur_px] (narrower aliases on the pixel grid).
+  double blur_black_px = 3.0;           // [output px]
+  double max_blur_px = 24.0;            // [output px], cap for nearly white tones
+  /// Pixels closer to an accepted stroke than this fraction of its matching spacing
+  /// (stroke_ink / (255 − tone)) lose their priority (§3(3): "a point located near to
+  /// existing strokes gets a small priority").
+  double near_fraction = 0.5;           // [1]
+  /// Amplitude of the seeded displacement of the inner Bézier control points (§3(4)).
+  double wiggle_px = 1.0;               // [output px]
+  double pen_width_px = 1.0;            // [output px] (the paper's: "a stroke has a width of one pixel", §4)
+  /// A stroke carried over from the previous frame is dropped when its length changes by
+  /// more than this fraction (§4 iv).
+  double max_length_change = 0.5;       // [1]
+  size_t max_strokes = 1000000;         // safety cap
+};
+
+}  // namespace inkline

@@ -1,0 +1,101 @@
+#include "hatch/tone_error.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "raster/silhouette_image.h"
+
+namespace inkline {
+namespace {
+
+// Distance from q to the segment a–b [px].
+double segment_distance(glm::dvec2 q, glm::dvec2 a, glm::dvec2 b) {
+  const glm::dvec2 d = b - a;
+  const double l2 = glm::dot(d, d);
+  const double t = l2 > 0.0 ? std::clamp(glm::dot(q - a, d) / l2, 0.0, 1.0) : 0.0;
+  return glm::length(q - (a + t * d));
+}
+
+}  // namespace
+
+void pen_coverage(const std::vector<glm::dvec2>& pl, double pen_px, int width, int height,
+                  std::vector<float>& cover, std::vector<size_t>& touched) {
+  const double half = 0.5 * pen_px, reach = half + 0.5;
+  for (size_t k = 0; k < pl.size(); ++k) {
+    if (k + 1 == pl.size() && k > 0) break;  // the last point ends the last chord
+    const glm::dvec2 a = pl[k], b = pl[k + 1 < pl.size() ? k + 1 : k];
+    const int x0 = std::max(0, int(std::floor(std::min(a.x, b.x) - reach)));
+    const int x1 = std::min(width - 1, int(std::floor(std::max(a.x, b.x) + reach)));
+    const int y0 = std::max(0, int(std::floor(std::min(a.y, b.y) - reach)));
+    const int y1 = std::min(height - 1, int(std::floor(std::max(a.y, b.y) + reach)));
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) {
+        const double d = segment_distance({x + 0.5, y + 0.5}, a, b);
+        const double c = std::min(0.5, d + half) - std::max(-0.5, d - half);
+        if (c <= 0.0) continue;
+        const size_t i = size_t(y) * size_t(width) + size_t(x);
+        if (cover[i] == 0.0f) touched.push_back(i);
+        cover[i] = std::max(cover[i], float(std::min(c, 1.0)));
+      }
+  }
+}
+
+std::vector<float> ink_image(const std::vector<Stroke>& strokes, int width, int height) {
+  const size_t n = size_t(width) * size_t(height);
+  std::vector<float> white(n, 1.0f);  // fraction of white left
+  std::vector<float> cover(n, 0.0f);  // coverage by the current stroke
+  std::vector<size_t> touched;
+  for (const Stroke& s : strokes) {
+    if (s.paint != Paint::Stroke || s.points.empty()) continue;
+    pen_coverage(stroke_polyline(s, 16), s.width, width, height, cover, touched);
+    for (size_t i : touched) white[i] *= 1.0f - cover[i], cover[i] = 0.0f;
+    touched.clear();
+  }
+  for (float& v : white) v = 255.0f * (1.0f - v);
+  return white;
+}
+
+std::vector<float> gaussian_blur(const std::vector<float>& img, int width, int height, double sigma) {
+  if (!(sigma > 0.0)) return img;
+  const int r = int(std::ceil(3.0 * sigma));
+  std::vector<double> k(size_t(2 * r + 1));
+  for (int i = -r; i <= r; ++i) k[size_t(i + r)] = std::exp(-0.5 * i * i / (sigma * sigma));
+  std::vector<float> tmp(img.size()), out(img.size());
+  // Rows, then columns.
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      double s = 0.0, ws = 0.0;
+      for (int i = std::max(-r, -x); i <= std::min(r, width - 1 - x); ++i) {
+        s += k[size_t(i + r)] * img[size_t(y) * size_t(width) + size_t(x + i)];
+        ws += k[size_t(i + r)];
+      }
+      tmp[size_t(y) * size_t(width) + size_t(x)] = float(s / ws);
+    }
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      double s = 0.0, ws = 0.0;
+      for (int i = std::max(-r, -y); i <= std::min(r, height - 1 - y); ++i) {
+        s += k[size_t(i + r)] * tmp[size_t(y + i) * size_t(width) + size_t(x)];
+        ws += k[size_t(i + r)];
+      }
+      out[size_t(y) * size_t(width) + size_t(x)] = float(s / ws);
+    }
+  return out;
+}
+
+ToneComparison compare_tone(const std::vector<Stroke>& strokes, const ToneImage& tone, double sigma) {
+  ToneComparison c;
+  const int w = tone.width, h = tone.height;
+  std::vector<float> ill = ink_image(strokes, w, h);
+  for (float& v : ill) v = 255.0f - v;
+  c.illustration = gaussian_blur(ill, w, h, sigma);
+  c.tone = gaussian_blur(std::vector<float>(tone.tone.begin(), tone.tone.end()), w, h, sigma);
+  double sum = 0.0;
+  size_t count = 0;
+  for (size_t i = 0; i < c.tone.size(); ++i)
+    if (tone.object[i]) sum += std::abs(double(c.illustration[i]) - double(c.tone[i])), ++count;
+  c.error = count ? sum / double(count) : 0.0;
+  return c;
+}
+
+}  // namespace inkline

@@ -1,0 +1,37 @@
+#pragma once
+// Options of the linking stage (hybrid paper §5.2–5.3): overlap correction, CHECK-MATCH
+// linking, and the optional Bézier smoothing of the linked polylines. Defaults are the
+// paper's values.
+
+namespace inkline {
+
+/// How visible segments become paths.
+enum class LinkMode {
+  Hybrid,  // §5.2 overlap correction, then §5.3 image-space linking (CHECK-MATCH)
+  Naive,   // the straw man (Bourdev §2.1): chain segments whose edges meet at a mesh vertex
+};
+
+struct LinkOptions {
+  LinkMode mode = LinkMode::Hybrid;
+  /// §5.2: two segments are "nearly parallel" when the angle between them is below this.
+  double merge_angle_deg = 1.0;  // [degrees]
+  /// §5.3 θmax: a pair is never linked when the angle between them is this or more.
+  double max_angle_deg = 45.0;  // [degrees]
+  /// §5.3 Dmax: the largest distance between the linked endpoints.
+  double max_gap_px = 2.0;  // [output px]
+  /// §5.3 n: side of the square searched in the ID image around each segment end.
+  int search_px = 3;  // [ID-image px], odd
+  /// Rounds of the divorced segments' "second chance" (§5.3) before giving up.
+  int second_chance_rounds = 4;  // [1]
+  /// When > 0, each path is drawn as cubic Béziers that stay within this distance of its
+  /// polyline; 0 draws the polyline itself.
+  double smooth_px = 0.0;  // [output px]
+};
+
+/// "hybrid" or "naive".
+const char* to_string(LinkMode m);
+
+/// Parses "hybrid" or "naive"; returns false for anything else.
+bool parse_link_mode(const char* text, LinkMode& out);
+
+}  // namespace inkline

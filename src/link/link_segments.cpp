@@ -1,0 +1,178 @@
+#include "link/link_segments.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "geom/predicates.h"
+#include "link/assemble_paths.h"
+
+namespace inkline {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+struct Link {
+  SegmentEnd other;
+  double theta_deg = 0.0;  // angle of this link
+};
+
+class Linker {
+ public:
+  Linker(const std::vector<Segment>& segs, const MeshGeometry& g, const IdImage* img,
+         const std::vector<FeatureEdge>& features, const LinkOptions& opt)
+      : segs_(segs), g_(g), img_(img), features_(features), opt_(opt), links_(2 * segs.size()) {
+    by_edge_.reserve(segs.size());
+    for (size_t i = 0; i < segs.size(); ++i) by_edge_.emplace_back(segs[i].edge, int32_t(i));
+    std::sort(by_edge_.begin(), by_edge_.end());
+    if (!img_) build_end_grid();
+  }
+
+  std::vector<Path> run() {
+    for (size_t i = 0; i < segs_.size(); ++i)
+      for (int e = 0; e < 2; ++e) try_end(int32_t(i), e);
+    // Second chance for the divorced segments.
+    for (int round = 0; round < opt_.second_chance_rounds && !divorced_.empty(); ++round) {
+      std::vector<int32_t> list;
+      std::swap(list, divorced_);
+      std::sort(list.begin(), list.end());
+      list.erase(std::unique(list.begin(), list.end()), list.end());
+      for (int32_t s : list)
+        for (int e = 0; e < 2; ++e)
+          if (links_[idx(s, e)].other.seg < 0) try_end(s, e);
+    }
+    std::vector<SegmentEnd> ends(links_.size());
+    for (size_t i = 0; i < links_.size(); ++i) ends[i] = links_[i].other;
+    return assemble_paths(segs_, ends, g_.edge_mesh);
+  }
+
+ private:
+  static size_t idx(int32_t s, int e) { return 2 * size_t(s) + size_t(e); }
+  glm::dvec2 end(int32_t s, int e) const { return e == 0 ? segs_[size_t(s)].a : segs_[size_t(s)].b; }
+
+  // Candidates near end e of s, each checked with CHECK-MATCH.
+  void try_end(int32_t s, int e) {
+    if (!img_) return try_end_by_grid(s, e);
+    const IdImage& img = *img_;
+    const glm::dvec2 p = end(s, e);
+    const int cx = int(std::floor(p.x * img.scale_x)), cy = int(std::floor(p.y * img.scale_y));
+    // n × n, widened to reach Dmax: with n = 3 the window reaches only ±1 px, short of ends
+    // Dmax = 2 px away that CHECK-MATCH would accept.
+    const int half = std::max(opt_.search_px / 2,
+                              int(std::ceil(opt_.max_gap_px * std::max(img.scale_x, img.scale_y))));
+    edges_.clear();
+    for (int y = cy - half; y <= cy + half; ++y)
+      for (int x = cx - half; x <= cx + half; ++x) {
+        const uint32_t id = img.at(x, y);
+        if (!img.is_feature(id)) continue;
+        const uint32_t k = img.feature_index(id);
+        if (k < features_.size()) edges_.push_back(features_[k].edge);
+      }
+    std::sort(edges_.begin(), edges_.end());
+    edges_.erase(std::unique(edges_.begin(), edges_.end()), edges_.end());
+    for (uint32_t edge : edges_) {
+      auto it = std::lower_bound(by_edge_.begin(), by_edge_.end(), std::make_pair(edge, int32_t(0)));
+      for (; it != by_edge_.end() && it->first == edge; ++it) {
+        const int32_t n = it->second;
+        if (n == s) continue;
+        const int f = glm::length(end(n, 0) - p) <= glm::length(end(n, 1) - p) ? 0 : 1;
+        check_match(s, e, n, f);
+      }
+    }
+  }
+
+  // Without an ID image: segment ends hashed into square cells of side max_gap_px.
+  void build_end_grid() {
+    cell_ = std::max(opt_.max_gap_px, 1.0);  // >= the gap: the 3 x 3 cells around an end hold every end near it
+    for (size_t i = 0; i < segs_.size(); ++i)
+      for (int e = 0; e < 2; ++e) grid_.emplace_back(cell_key(end(int32_t(i), e)), int32_t(i));
+    std::sort(grid_.begin(), grid_.end());
+  }
+  std::pair<int64_t, int64_t> cell_of(glm::dvec2 p) const {
+    return {int64_t(std::floor(p.x / cell_)), int64_t(std::floor(p.y / cell_))};
+  }
+  uint64_t cell_key(glm::dvec2 p) const {
+    const auto [x, y] = cell_of(p);
+    return (uint64_t(uint32_t(int32_t(x))) << 32) | uint64_t(uint32_t(int32_t(y)));
+  }
+  void try_end_by_grid(int32_t s, int e) {
+    const glm::dvec2 p = end(s, e);
+    const auto [cx, cy] = cell_of(p);
+    cands_.clear();
+    for (int64_t y = cy - 1; y <= cy + 1; ++y)
+      for (int64_t x = cx - 1; x <= cx + 1; ++x) {
+        const uint64_t key = (uint64_t(uint32_t(int32_t(x))) << 32) | uint64_t(uint32_t(int32_t(y)));
+        auto it = std::lower_bound(grid_.begin(), grid_.end(), std::make_pair(key, int32_t(0)));
+        for (; it != grid_.end() && it->first == key; ++it)
+          if (it->second != s) cands_.push_back(it->second);
+      }
+    std::sort(cands_.begin(), cands_.end());
+    cands_.erase(std::unique(cands_.begin(), cands_.end()), cands_.end());
+    for (int32_t n : cands_) {
+      const int f = glm::length(end(n, 0) - p) <= glm::length(end(n, 1) - p) ? 0 : 1;
+      check_match(s, e, n, f);
+    }
+  }
+
+  uint32_t mesh_of(int32_t s) const {
+    const uint32_t edge = segs_[size_t(s)].edge;
+    return edge < g_.edge_mesh.size() ? g_.edge_mesh[edge] : 0;
+  }
+
+  // Figure 5, for end e of s and end f of n.
+  void check_match(int32_t s, int e, int32_t n, int f) {
+    if (links_[idx(s, 0)].other.seg == n || links_[idx(s, 1)].other.seg == n) return;
+    if (mesh_of(s) != mesh_of(n)) return;
+    const Segment& S = segs_[size_t(s)];
+    const Segment& N = segs_[size_t(n)];
+    // Directions of travel: out of s through e, into n through f.
+    const glm::dvec2 u = e == 1 ? S.b - S.a : S.a - S.b;
+    const glm::dvec2 v = f == 0 ? N.b - N.a : N.a - N.b;
+    const double theta = std::atan2(std::fabs(u.x * v.y - u.y * v.x), glm::dot(u, v)) * 180.0 / kPi;
+    if (theta >= opt_.max_angle_deg) return;
+    const glm::dvec2 p = end(s, e), q = end(n, f);
+    if (geom::projects_strictly_inside(q, S.a, S.b) || geom::projects_strictly_inside(p, N.a, N.b))
+      return;  // the endpoints overlap
+    if (glm::length(q - p) > opt_.max_gap_px) return;
+    const Link& ls = links_[idx(s, e)];
+    const Link& ln = links_[idx(n, f)];
+    if (ls.other.seg >= 0 && theta > ls.theta_deg) return;
+    if (ln.other.seg >= 0 && theta > ln.theta_deg) return;
+    unlink(s, e);
+    unlink(n, f);
+    links_[idx(s, e)] = {{n, uint8_t(f)}, theta};
+    links_[idx(n, f)] = {{s, uint8_t(e)}, theta};
+  }
+
+  // Drops the link at end e of s, if any; its partner is divorced.
+  void unlink(int32_t s, int e) {
+    Link& l = links_[idx(s, e)];
+    if (l.other.seg < 0) return;
+    links_[idx(l.other.seg, l.other.end)] = Link{};
+    divorced_.push_back(l.other.seg);
+    l = Link{};
+  }
+
+  const std::vector<Segment>& segs_;
+  const MeshGeometry& g_;
+  const IdImage* img_;
+  const std::vector<FeatureEdge>& features_;
+  const LinkOptions& opt_;
+  std::vector<Link> links_;
+  std::vector<std::pair<uint32_t, int32_t>> by_edge_;  // (edge, segment), sorted
+  std::vector<int32_t> divorced_;
+  std::vector<uint32_t> edges_;  // scratch: candidate edges of one end
+  double cell_ = 1.0;            // end grid cell side [output px] (no ID image)
+  std::vector<std::pair<uint64_t, int32_t>> grid_;  // (cell key, segment), sorted
+  std::vector<int32_t> cands_;   // scratch: candidate segments of one end (no ID image)
+};
+
+}  // namespace
+
+std::vector<Path> link_segments(const std::vector<Segment>& segments, const MeshGeometry& g,
+                                const IdImage* img, const std::vector<FeatureEdge>& features,
+                                const LinkOptions& opt) {
+  return Linker(segments, g, img, features, opt).run();
+}
+
+}  // namespace inkline

@@ -1,0 +1,33 @@
+#pragma once
+// The linking stage as render_frame runs it: visible segments -> paths, in either mode.
+#include <cstddef>
+#include <vector>
+
+#include "core/feature_edge.h"
+#include "core/mesh_geometry.h"
+#include "core/path.h"
+#include "core/segment.h"
+#include "core/stroke.h"
+#include "link/link_options.h"
+#include "raster/id_image.h"
+
+namespace inkline {
+
+struct LinkedPaths {
+  std::vector<Path> paths;
+  size_t merged = 0;      // CorrectedSegments::merged (0 in naive mode)
+  size_t eliminated = 0;  // CorrectedSegments::eliminated (0 in naive mode)
+};
+
+/// Hybrid mode: correct_overlaps, then link_segments (img may be null: see there).
+/// Naive mode: link_naive on the segments as they are.
+LinkedPaths make_paths(const std::vector<Segment>& segments, const MeshGeometry& g,
+                       const IdImage* img, const std::vector<FeatureEdge>& features,
+                       const LinkOptions& opt = {});
+
+/// One plain stroke per path (closed paths closed) of pen width width_px; with
+/// smooth_px > 0, cubic Béziers within smooth_px of the path's polyline (fit_beziers).
+std::vector<Stroke> path_strokes(const std::vector<Path>& paths, double width_px,
+                                 double smooth_px = 0.0);
+
+}  // namespace inkline

@@ -1,0 +1,211 @@
+#include "raster/tone_image.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "core/errors.h"
+#include "core/tolerances.h"
+#include "raster/gl.h"
+#include "raster/gl_context.h"
+#include "raster/shaded_mesh.h"
+
+namespace inkline {
+namespace {
+
+const char* kShadowVs = R"(#version 330 core
+layout(location = 0) in vec3 position;
+uniform mat4 mvp;
+void main() { gl_Position = mvp * vec4(position, 1.0); }
+)";
+const char* kShadowFs = R"(#version 330 core
+void main() {}
+)";
+
+const char* kToneVs = R"(#version 330 core
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec3 normal;
+uniform mat4 mvp;
+uniform mat4 light_mvp;
+out vec3 p;
+out vec3 n;
+out vec4 light_clip;
+void main() {
+  p = position;
+  n = normal;
+  light_clip = light_mvp * vec4(position, 1.0);
+  gl_Position = mvp * vec4(position, 1.0);
+}
+)";
+// Shadow lookup with a slope-scaled bias (larger where the light grazes the surface), on top
+// of the polygon offset the shadow pass already applied.
+const char* kToneFs = R"(#version 330 core
+in vec3 p;
+in vec3 n;
+in vec4 light_clip;
+uniform vec3 eye;          // model coordinates (perspective)
+uniform vec3 view_dir;     // model coordinates (orthographic)
+uniform int ortho;
+uniform vec3 light;        // unit, towards the light; zero = no light
+uniform float ambient;
+uniform int shadows;
+uniform sampler2D shadow_map;
+uniform float bias_const;
+uniform float bias_slope;
+out vec4 color;
+void main() {
+  vec3 nn = normalize(n);
+  vec3 to_eye = ortho == 1 ? -view_dir : eye - p;
+  if (dot(nn, to_eye) < 0.0) nn = -nn;
+  float ndl = max(dot(nn, light), 0.0);
+  float lit = 1.0;
+  if (shadows == 1 && ndl > 0.0) {
+    vec3 s = light_clip.xyz / light_clip.w * 0.5 + 0.5;
+    if (all(greaterThanEqual(s, vec3(0.0))) && all(lessThanEqual(s, vec3(1.0)))) {
+      float tan_t = sqrt(max(1.0 - ndl * ndl, 0.0)) / max(ndl, 1e-3);
+      float bias = bias_const + bias_slope * min(tan_t, 10.0);
+      if (s.z - bias > texture(shadow_map, s.xy).r) lit = 0.0;
+    }
+  }
+  float tone = ambient + (1.0 - ambient) * ndl * lit;
+  color = vec4(tone, 0.0, 0.0, 1.0);
+}
+)";
+
+}  // namespace
+
+struct ToneRenderer::Impl {
+  ToneOptions opt;
+  std::unique_ptr<ShadedMesh> mesh;
+  GLuint shadow_program = 0, tone_program = 0;
+  GLuint shadow_fbo = 0, shadow_tex = 0;
+  gl::Framebuffer fbo;
+};
+
+ToneRenderer::ToneRenderer(const MeshGeometry& g, const ToneOptions& opt)
+    : impl_(std::make_unique<Impl>()) {
+  shared_gl_context().make_current();
+  Impl& m = *impl_;
+  m.opt = opt;
+  m.mesh = std::make_unique<ShadedMesh>(g, opt.smooth_angle_deg);
+  m.shadow_program = gl::make_program(kShadowVs, kShadowFs);
+  m.tone_program = gl::make_program(kToneVs, kToneFs);
+
+  const int side = std::clamp(opt.shadow_map_px, 1, shared_gl_context().max_size());
+  glGenTextures(1, &m.shadow_tex);
+  glBindTexture(GL_TEXTURE_2D, m.shadow_tex);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT32F, side, side, 0, GL_DEPTH_COMPONENT,
+               GL_FLOAT, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glGenFramebuffers(1, &m.shadow_fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, m.shadow_fbo);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, m.shadow_tex, 0);
+  glDrawBuffer(GL_NONE);
+  glReadBuffer(GL_NONE);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw InternalError("inkline: shadow-map framebuffer is incomplete");
+  m.opt.shadow_map_px = side;
+  gl::check("making the tone renderer");
+}
+
+ToneRenderer::~ToneRenderer() {
+  try {
+    shared_gl_context().make_current();
+  } catch (...) {
+    return;
+  }
+  Impl& m = *impl_;
+  m.mesh.reset();
+  glDeleteFramebuffers(1, &m.shadow_fbo);
+  glDeleteTextures(1, &m.shadow_tex);
+  glDeleteProgram(m.shadow_program);
+  glDeleteProgram(m.tone_program);
+}
+
+ToneImage ToneRenderer::render(const Camera& cam, glm::dvec3 light_dir) {
+  GlContext& context = shared_gl_context();
+  context.make_current();
+  Impl& m = *impl_;
+  if (cam.width > context.max_size() || cam.height > context.max_size())
+    throw InputError("tone image of " + std::to_string(cam.width) + "x" + std::to_string(cam.height) +
+                     " px exceeds the OpenGL limit of " + std::to_string(context.max_size()) + " px a side");
+  const double light_len = glm::length(light_dir);
+  const glm::dvec3 l = light_len > 0.0 ? light_dir / light_len : glm::dvec3(0.0);
+  const glm::dmat4 to_world = glm::translate(glm::dmat4(1.0), m.mesh->origin);
+
+  glDisable(GL_DITHER);
+  glDisable(GL_BLEND);
+  glDisable(GL_MULTISAMPLE);
+  glDisable(GL_CULL_FACE);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+
+  // Shadow map: orthographic view along the light enclosing the bounding sphere (model
+  // coordinates are centred on it).
+  const bool shadows = m.opt.shadows && light_len > 0.0;
+  glm::dmat4 light_mvp(1.0);
+  if (shadows) {
+    const double r = std::max(m.mesh->radius, 1e-12) * tol::kDepthRangeMargin;
+    const glm::dvec3 up = std::abs(l.z) < 0.9 ? glm::dvec3(0, 0, 1) : glm::dvec3(1, 0, 0);
+    light_mvp = glm::ortho(-r, r, -r, r, 0.0, 4.0 * r) * glm::lookAt(l * (2.0 * r), glm::dvec3(0.0), up);
+    const int side = m.opt.shadow_map_px;
+    glBindFramebuffer(GL_FRAMEBUFFER, m.shadow_fbo);
+    glViewport(0, 0, side, side);
+    glClearDepth(1.0);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(tol::kShadowOffsetFactor, tol::kShadowOffsetUnits);
+    glUseProgram(m.shadow_program);
+    const glm::mat4 f(light_mvp);
+    glUniformMatrix4fv(glGetUniformLocation(m.shadow_program, "mvp"), 1, GL_FALSE, glm::value_ptr(f));
+    m.mesh->draw();
+    glDisable(GL_POLYGON_OFFSET_FILL);
+  }
+
+  // Tone pass at the output resolution; alpha 0 marks the background.
+  m.fbo.resize(cam.width, cam.height);
+  m.fbo.bind();
+  glClearColor(1, 1, 1, 0);
+  glClearDepth(1.0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  const GLuint p = m.tone_program;
+  glUseProgram(p);
+  const glm::mat4 mvp(cam.view_projection() * to_world), lmvp(light_mvp);
+  glUniformMatrix4fv(glGetUniformLocation(p, "mvp"), 1, GL_FALSE, glm::value_ptr(mvp));
+  glUniformMatrix4fv(glGetUniformLocation(p, "light_mvp"), 1, GL_FALSE, glm::value_ptr(lmvp));
+  const glm::vec3 eye(cam.eye - m.mesh->origin), vd(cam.view_dir()), lf(l);
+  glUniform3fv(glGetUniformLocation(p, "eye"), 1, glm::value_ptr(eye));
+  glUniform3fv(glGetUniformLocation(p, "view_dir"), 1, glm::value_ptr(vd));
+  glUniform1i(glGetUniformLocation(p, "ortho"), cam.orthographic ? 1 : 0);
+  glUniform3fv(glGetUniformLocation(p, "light"), 1, glm::value_ptr(lf));
+  glUniform1f(glGetUniformLocation(p, "ambient"), float(m.opt.ambient));
+  glUniform1i(glGetUniformLocation(p, "shadows"), shadows ? 1 : 0);
+  // One shadow-map texel, in the map's [0, 1] depth units (its depth range is 4r, its width 2r).
+  const double texel_depth = 0.5 / m.opt.shadow_map_px;
+  glUniform1f(glGetUniformLocation(p, "bias_const"), float(tol::kShadowBiasTexels * texel_depth));
+  glUniform1f(glGetUniformLocation(p, "bias_slope"), float(tol::kShadowBiasSlopeTexels * texel_depth));
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, m.shadow_tex);
+  glUniform1i(glGetUniformLocation(p, "shadow_map"), 0);
+  m.mesh->draw();
+  const std::vector<glm::u8vec4> rgba = read_rgba_top_down(cam.width, cam.height);
+  gl::check("drawing the tone image");
+
+  ToneImage img;
+  img.width = cam.width;
+  img.height = cam.height;
+  img.tone.resize(rgba.size());
+  img.object.resize(rgba.size());
+  for (size_t i = 0; i < rgba.size(); ++i) {
+    img.object[i] = rgba[i].a != 0;
+    img.tone[i] = img.object[i] ? rgba[i].r : 255;
+  }
+  return img;
+}
+
+}  // namespace inkline

@@ -1,0 +1,125 @@
+#pragma once
+// Artistic stroke styles (hybrid paper §6): what a stroke looks like, as a mix of the
+// paper's operations (width, taper, flare, wiggle, alpha fade, texture, depth and distance
+// cues), chosen per mesh and per line kind. Plain data; see docs/styles.md.
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "core/edge_kind.h"
+#include "core/stroke.h"
+
+namespace inkline {
+
+/// How a stroke is drawn.
+enum class StrokeMode : uint8_t {
+  Outline,     // a filled outline polygon of variable width (Paint::Fill)
+  Centerline,  // the centerline drawn with a constant-width pen, round caps/joins (Paint::Stroke)
+};
+
+/// §6.2.2 gives two tapers: thinning inside the ends, and a rounded extension beyond them.
+enum class TaperMode : uint8_t {
+  None,
+  Inside,  // widths fall to 0 over taper_length_px inside each end: f = sqrt(1 - (1 - s/L)^2)
+  Extend,  // vertices added beyond each end along the end segment, rounded: f = sqrt(1 - (s/L)^2)
+};
+
+/// §6.2.1 flare f = sqrt(1 - t^2). Forward: t = vertex index / max index (1 at the first
+/// vertex, 0 at the last), as the paper gives it. Symmetric: t from -1 to 1 (0 at both ends).
+enum class FlareMode : uint8_t { None, Forward, Symmetric };
+
+/// One style. Defaults are the plain line: a 1.5 px black centerline, no operation.
+struct Style {
+  std::string name = "plain";
+  StrokeMode mode = StrokeMode::Centerline;
+  double width_px = 1.5;   // nominal width [output px]: rib length = width / 2
+  Rgba color;              // colour and base opacity
+  /// Vertices are at most this far apart once an operation needs resampling (§6.2.1:
+  /// "in practice, 2-3 pixels").
+  double max_spacing_px = 2.5;  // [output px]
+  /// Largest rib scale f = |r| / (r . n) at a corner (§6.1: "we limit ... to a factor of 2").
+  double miter_limit = 2.0;  // [1]
+
+  TaperMode taper = TaperMode::None;
+  double taper_length_px = 8.0;  // inside: thinning length; extend: extension length [output px]
+
+  FlareMode flare = FlareMode::None;
+
+  /// Wiggle: the centerline is moved along its normal by amplitude * d(s) and the width
+  /// scaled by 1 + width_amount * w(s), (d, w) from the pattern (the file's, else the seeded
+  /// procedural default), repeating every period along the arc length s.
+  double wiggle_amplitude_px = 0.0;  // [output px]; 0 = no wiggle
+  double wiggle_period_px = 40.0;    // [output px]
+  double wiggle_width = 0.0;         // [1]: width varies by ± this fraction
+  std::string wiggle_file;           // pattern file (docs/styles.md); empty = procedural
+  std::vector<glm::dvec2> wiggle_pattern;  // (d, w) samples over one period, |d|, |w| <= 1
+
+  /// Alpha fade: opacity falls linearly along the stroke from 1 to 1 - alpha_fade.
+  double alpha_fade = 0.0;  // [1], 0 .. 1
+
+  /// Texture along the stroke: opacity multiplied by an alpha profile stretched over the
+  /// stroke's length, kept vector by cutting the stroke into bands of constant opacity.
+  std::string texture_file;           // alpha profile file (docs/styles.md); empty = none
+  std::vector<double> texture_alpha;  // samples over the stroke's length, 0 .. 1
+  /// Most bands one stroke is cut into (fade and texture), and their shortest length.
+  int max_bands = 32;
+  double min_band_px = 3.0;  // [output px]
+
+  /// Depth cue S (§6.2.3): width * max(0, 1 + S (z_max + z_min - 2 z) / (z_max - z_min)).
+  double depth_cue = 0.0;  // [1], 0 .. 1
+  /// Distance cue (§6.2.3): width * sqrt(D_c / D_i), D = screen px per world unit at the
+  /// mesh origin (so that a mesh twice as near draws sqrt(2) wider).
+  bool distance_cue = false;
+
+  /// Whether any operation needs the stroke resampled to max_spacing_px.
+  bool needs_resampling() const;
+  /// Whether the opacity varies along the stroke (fade or texture: the stroke is cut into bands).
+  bool has_bands() const { return alpha_fade > 0.0 || !texture_alpha.empty(); }
+};
+
+/// The styles of one mesh, by line kind. A path whose kind has several bits takes the
+/// first of silhouette, border, crease that it has.
+struct KindStyles {
+  Style silhouette, border, crease;
+  const Style& for_kind(EdgeKind k) const;
+  /// The same style for every kind.
+  static KindStyles all(const Style& s) { return {s, s, s}; }
+};
+
+/// Which styles the stylize stage uses (FrameOptions::style).
+struct StyleOptions {
+  /// false: the lines layer is the plain 1.5 px centerline of each path (the output before
+  /// styles existed); true: each path is drawn with its style below.
+  bool enabled = false;
+  KindStyles styles = KindStyles::all(Style{});  // every mesh without its own entry
+  std::map<uint32_t, KindStyles> per_mesh;       // by scene mesh index (Path::mesh)
+  /// Make each outline polygon simple with CGAL 2D Boolean operations (--clean-outlines).
+  bool clean_outlines = false;
+
+  const Style& style_for(uint32_t mesh, EdgeKind kind) const;
+};
+
+/// The names --style and <style preset> take: "ink", "brush", "sketchy", "technical".
+const std::vector<std::string>& style_preset_names();
+
+/// The preset of that name (per kind: creases are drawn thinner than silhouettes), or
+/// throws InputError naming the known presets.
+KindStyles style_preset(const std::string& name);
+
+/// Reads a wiggle pattern file: one "d w" pair per line (or just "d"), '#' comments and
+/// blank lines ignored, |d|, |w| <= 1, at least 2 pairs. Throws InputError naming the file
+/// and line.
+std::vector<glm::dvec2> read_wiggle_pattern(const std::string& path);
+
+/// Reads an alpha profile: a text file of numbers in [0, 1] (one or more per line, '#'
+/// comments), or a PGM image (P2 or P5) whose column means / maxval give the profile
+/// left to right. Throws InputError naming the file.
+std::vector<double> read_texture_profile(const std::string& path);
+
+/// Loads wiggle_file and texture_file (when named and not loaded yet) into the style.
+void load_style_files(Style& s);
+
+}  // namespace inkline

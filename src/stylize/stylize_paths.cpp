@@ -1,0 +1,292 @@
+#include "stylize/stylize_paths.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "stylize/clean_outline.h"
+#include "stylize/stroke_ops.h"
+
+namespace inkline {
+namespace {
+
+/// Quantum of the stroke seed's first point [output px]: points this close seed alike.
+constexpr double kSeedQuantumPx = 1.0 / 64.0;
+/// Fewest vertices of an extension taper (a round cap needs a few).
+constexpr int kMinExtensionVertices = 4;
+
+uint64_t splitmix64(uint64_t& state) {
+  uint64_t z = (state += 0x9e3779b97f4a7c15ull);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  return z ^ (z >> 31);
+}
+
+double uniform01(uint64_t& state) { return double(splitmix64(state) >> 11) * 0x1.0p-53; }
+
+double lerp_periodic(const std::vector<double>& v, double x) {  // x in samples
+  const double n = double(v.size());
+  x = x - std::floor(x / n) * n;
+  const size_t i = size_t(x) % v.size();
+  const double t = x - std::floor(x);
+  return v[i] * (1.0 - t) + v[(i + 1) % v.size()] * t;
+}
+
+double sample_profile(const std::vector<double>& v, double t) {  // t in [0, 1], clamped ends
+  if (v.empty()) return 1.0;
+  if (v.size() == 1) return v[0];
+  const double x = std::clamp(t, 0.0, 1.0) * double(v.size() - 1);
+  const size_t i = std::min(size_t(x), v.size() - 2);
+  const double f = x - double(i);
+  return v[i] * (1.0 - f) + v[i + 1] * f;
+}
+
+// Uniform Catmull-Rom through the points, as a Bézier chain p0 c0 c1 p1 … (Stroke::cubic).
+std::vector<glm::dvec2> catmull_rom(const std::vector<glm::dvec2>& q, bool closed) {
+  const size_t m = q.size();
+  auto at = [&](ptrdiff_t i) {
+    if (closed) return q[size_t((i % ptrdiff_t(m) + ptrdiff_t(m)) % ptrdiff_t(m))];
+    return q[size_t(std::clamp<ptrdiff_t>(i, 0, ptrdiff_t(m) - 1))];
+  };
+  std::vector<glm::dvec2> out{q[0]};
+  const size_t segments = closed ? m : m - 1;
+  for (size_t i = 0; i < segments; ++i) {
+    const ptrdiff_t k = ptrdiff_t(i);
+    out.push_back(at(k) + (at(k + 1) - at(k - 1)) / 6.0);
+    out.push_back(at(k + 1) - (at(k + 2) - at(k)) / 6.0);
+    out.push_back(at(k + 1));
+  }
+  return out;
+}
+
+// Band boundaries: inserts a vertex (the point, and the attribute lerped when attr is not
+// empty) at each arc length L k / B, returning the index where each band starts (B + 1
+// entries, the last = the end).
+template <typename A>
+std::vector<size_t> split_bands(std::vector<glm::dvec2>& p, std::vector<A>& attr, int bands) {
+  const bool has_attr = !attr.empty();
+  const std::vector<double> s = arc_lengths(p);
+  const double total = s.back();
+  std::vector<glm::dvec2> np{p[0]};
+  std::vector<A> na;
+  if (has_attr) na.push_back(attr[0]);
+  std::vector<size_t> starts{0};
+  int k = 1;
+  for (size_t i = 1; i < p.size(); ++i) {
+    for (; k < bands && total * k / bands < s[i]; ++k) {
+      const double t = (total * k / bands - s[i - 1]) / (s[i] - s[i - 1]);
+      if (t > 0.0) {
+        np.push_back(p[i - 1] + (p[i] - p[i - 1]) * t);
+        if (has_attr) na.push_back(attr[i - 1] + (attr[i] - attr[i - 1]) * t);
+      }
+      starts.push_back(np.size() - 1);
+    }
+    np.push_back(p[i]);
+    if (has_attr) na.push_back(attr[i]);
+  }
+  for (; k < bands; ++k) starts.push_back(np.size() - 1);
+  starts.push_back(np.size() - 1);
+  p = std::move(np);
+  if (has_attr) attr = std::move(na);
+  return starts;
+}
+
+}  // namespace
+
+uint64_t stroke_seed(glm::dvec2 p) {
+  uint64_t state = uint64_t(std::llround(p.x / kSeedQuantumPx)) * 0x100000001b3ull ^
+                   uint64_t(std::llround(p.y / kSeedQuantumPx));
+  splitmix64(state);
+  return splitmix64(state);
+}
+
+glm::dvec2 wiggle_at(const Style& style, uint64_t seed, double s, double period_px) {
+  uint64_t state = seed;
+  const double phase0 = uniform01(state);  // a stroke's own place in the pattern
+  const double phi = s / period_px + phase0;
+  if (!style.wiggle_pattern.empty()) {
+    std::vector<double> d, w;
+    d.reserve(style.wiggle_pattern.size());
+    w.reserve(style.wiggle_pattern.size());
+    for (auto v : style.wiggle_pattern) d.push_back(v.x), w.push_back(v.y);
+    const double x = phi * double(d.size());
+    return {lerp_periodic(d, x), lerp_periodic(w, x)};
+  }
+  // Three harmonics with seeded amplitudes and phases, normalized so that |d|, |w| <= 1.
+  glm::dvec2 sum(0.0), norm(0.0);
+  for (int k = 1; k <= 3; ++k) {
+    const double ad = (0.4 + 0.6 * uniform01(state)) / k, aw = (0.4 + 0.6 * uniform01(state)) / k;
+    const double pd = 2.0 * std::numbers::pi * uniform01(state);
+    const double pw = 2.0 * std::numbers::pi * uniform01(state);
+    const double arg = 2.0 * std::numbers::pi * k * phi;
+    sum += glm::dvec2(ad * std::sin(arg + pd), aw * std::sin(arg + pw));
+    norm += glm::dvec2(ad, aw);
+  }
+  return sum / norm;
+}
+
+void stylize_path(const Path& path, const Style& style, const MeshCue* cue, bool clean,
+                  std::vector<Stroke>& out) {
+  // Zero-length segments dropped; fewer than 2 distinct points make no stroke.
+  StrokeLine line = drop_repeated_points({path.points, path.depth}, path.closed);
+  if (line.points.size() < 2) return;
+  const bool closed = path.closed && line.points.size() >= 3;
+  if (closed) {  // walk the whole ring: the first point repeated at the end
+    line.points.push_back(line.points[0]);
+    line.depth.push_back(line.depth[0]);
+  }
+  if (style.needs_resampling()) line = resample(line, style.max_spacing_px);
+  std::vector<glm::dvec2>& p = line.points;
+  const size_t n = p.size();
+  const std::vector<double> s = arc_lengths(p);
+  const double length = s.back();
+
+  // The ring without its repeated point, for wrap-around normals and ribs.
+  auto ring = [&](const std::vector<glm::dvec2>& v) {
+    return closed ? std::vector<glm::dvec2>(v.begin(), v.end() - 1) : v;
+  };
+  auto unring = [&](std::vector<glm::dvec2> v) {
+    if (closed) v.push_back(v[0]);
+    return v;
+  };
+
+  // Wiggle: move along the vertex normals, vary the width.
+  std::vector<double> wiggle_w(n, 1.0);
+  const bool wiggles = style.wiggle_amplitude_px > 0.0 || style.wiggle_width > 0.0;
+  if (wiggles && style.wiggle_period_px > 0.0) {
+    double period = style.wiggle_period_px;
+    if (closed) period = length / std::max(1.0, std::round(length / period));  // seamless ring
+    const uint64_t seed = stroke_seed(path.points[0]);
+    const std::vector<glm::dvec2> normals = unring(vertex_normals(ring(p), closed));
+    for (size_t i = 0; i < n; ++i) {
+      const glm::dvec2 dw = wiggle_at(style, seed, s[i], period);
+      p[i] += normals[i] * (style.wiggle_amplitude_px * dw.x);
+      wiggle_w[i] = std::max(0.0, 1.0 + style.wiggle_width * dw.y);
+    }
+    if (closed) p[n - 1] = p[0];
+  }
+
+  // Widths: nominal × distance cue × depth cue × flare × inside taper × wiggle.
+  const double distance = style.distance_cue && cue
+                              ? distance_cue_factor(cue->px_per_unit, cue->px_per_unit_initial)
+                              : 1.0;
+  std::vector<double> width(n);
+  double depth_sum = 0.0;
+  for (size_t i = 0; i < n; ++i) {
+    const double dc = cue && style.depth_cue > 0.0
+                          ? depth_cue_factor(style.depth_cue, line.depth[i], cue->z_min, cue->z_max)
+                          : 1.0;
+    depth_sum += dc;
+    double f = dc * flare_factor(style.flare, i, n);
+    if (style.taper == TaperMode::Inside)
+      f *= taper_inside_factor(std::min(s[i], length - s[i]), style.taper_length_px);
+    width[i] = style.width_px * distance * f * wiggle_w[i];
+  }
+
+  // Extension taper: rounded ends beyond the endpoints, along the end segments.
+  if (style.taper == TaperMode::Extend && !closed && style.taper_length_px > 0.0) {
+    const double ext = style.taper_length_px;
+    const int k = std::max(kMinExtensionVertices,
+                           int(std::ceil(ext / std::max(style.max_spacing_px, 1e-3))));
+    const glm::dvec2 d0 = glm::normalize(p[1] - p[0]), d1 = glm::normalize(p[n - 1] - p[n - 2]);
+    std::vector<glm::dvec2> np;
+    std::vector<double> nw;
+    for (int j = k; j >= 1; --j) {
+      const double e = ext * j / k;
+      np.push_back(p[0] - d0 * e);
+      nw.push_back(width[0] * taper_extend_factor(e, ext));
+    }
+    np.insert(np.end(), p.begin(), p.end());
+    nw.insert(nw.end(), width.begin(), width.end());
+    for (int j = 1; j <= k; ++j) {
+      const double e = ext * j / k;
+      np.push_back(p[n - 1] + d1 * e);
+      nw.push_back(width[n - 1] * taper_extend_factor(e, ext));
+    }
+    p = std::move(np);
+    width = std::move(nw);
+  }
+
+  const double total = arc_lengths(p).back();
+  const int bands = style.has_bands()
+                        ? std::clamp(int(std::ceil(total / std::max(style.min_band_px, 1e-3))), 1,
+                                     std::max(1, style.max_bands))
+                        : 1;
+  auto band_alpha = [&](int b) {
+    const double t = (b + 0.5) / bands;
+    return style.color.a * (1.0 - style.alpha_fade * t) * sample_profile(style.texture_alpha, t);
+  };
+  Stroke proto;
+  proto.color = style.color;
+  proto.kind = path.kind;
+
+  if (style.mode == StrokeMode::Centerline) {
+    // A constant pen: the nominal width × distance cue × the stroke's mean depth cue.
+    proto.paint = Paint::Stroke;
+    proto.width = style.width_px * distance * depth_sum / double(n);
+    const bool smooth = wiggles;  // a wiggled line is drawn as a smooth Bézier chain
+    std::vector<double> none;
+    std::vector<size_t> starts{0, p.size() - 1};
+    if (bands > 1) starts = split_bands(p, none, bands);
+    for (int b = 0; b + 1 < int(starts.size()); ++b) {
+      std::vector<glm::dvec2> piece(p.begin() + starts[b], p.begin() + starts[b + 1] + 1);
+      if (piece.size() < 2) continue;
+      Stroke st = proto;
+      st.color.a = bands > 1 ? band_alpha(b) : style.color.a;
+      st.closed = closed && bands == 1;
+      if (st.closed) piece.pop_back();
+      st.cubic = smooth && piece.size() >= 2;
+      st.points = st.cubic ? catmull_rom(piece, st.closed) : std::move(piece);
+      out.push_back(std::move(st));
+    }
+    return;
+  }
+
+  // Outline: ribs, then the polygon (per band).
+  proto.paint = Paint::Fill;
+  proto.closed = true;
+  proto.width = style.width_px;
+  std::vector<double> half(width.size());
+  for (size_t i = 0; i < width.size(); ++i) half[i] = width[i] * 0.5;
+  std::vector<glm::dvec2> r;
+  if (closed) {
+    r = ribs(ring(p), std::vector<double>(half.begin(), half.end() - 1), true, style.miter_limit);
+    r.push_back(r[0]);
+  } else {
+    r = ribs(p, half, false, style.miter_limit);
+  }
+  std::vector<size_t> starts{0, p.size() - 1};
+  if (bands > 1) starts = split_bands(p, r, bands);
+  for (int b = 0; b + 1 < int(starts.size()); ++b) {
+    std::vector<glm::dvec2> left, right;
+    for (size_t i = starts[b]; i <= starts[b + 1]; ++i) {
+      left.push_back(p[i] + r[i]);
+      right.push_back(p[i] - r[i]);
+    }
+    if (left.size() < 2) continue;
+    const double alpha = bands > 1 ? band_alpha(b) : style.color.a;
+    std::vector<std::vector<glm::dvec2>> polys;
+    if (clean) polys = clean_outline(left, right);
+    else polys.push_back(outline_polygon(left, right));
+    for (auto& poly : polys) {
+      if (poly.size() < 3) continue;
+      Stroke st = proto;
+      st.color.a = alpha;
+      st.points = std::move(poly);
+      out.push_back(std::move(st));
+    }
+  }
+}
+
+std::vector<Stroke> stylize_paths(const std::vector<Path>& paths, const StyleFrame& frame,
+                                  const StyleOptions& opt) {
+  std::vector<Stroke> out;
+  out.reserve(paths.size());
+  for (const Path& path : paths) {
+    const MeshCue* cue = path.mesh < frame.meshes.size() ? &frame.meshes[path.mesh] : nullptr;
+    stylize_path(path, opt.style_for(path.mesh, path.kind), cue, opt.clean_outlines, out);
+  }
+  return out;
+}
+
+}  // namespace inkline

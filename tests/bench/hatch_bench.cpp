@@ -1,0 +1,98 @@
+// Hatching of the triceratops at 640×480 (pen-and-ink paper Fig. 7a: 2176 strokes, 11.3 s on a
+// 1 GHz PC), whole and by part, and against the density parameter:
+//   build/release/tests/inkline_bench --benchmark_filter='hatch' --benchmark_repetitions=5 \
+//     --benchmark_report_aggregates_only=true
+// Counters: strokes, tone_error (0–255, compare_tone: strokes as drawn vs tone, both blurred).
+// "place" = placement + final strokes + tone_error. One core: prefix `taskset -c 0`.
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <memory>
+
+#include "hatch/final_strokes.h"
+#include "hatch/hatch_frame.h"
+#include "hatch/tone_error.h"
+#include "pipeline/prepare_scene.h"
+#include "pipeline/render_frame.h"
+#include "raster/silhouette_image.h"
+#include "scene/scene.h"
+
+using namespace inkline;
+
+namespace {
+
+struct HatchFixture {
+  PreparedScene scene;
+  std::unique_ptr<IdRenderer> ids;
+  std::unique_ptr<HatchRenderer> hatch;
+  FrameResult lines;
+};
+
+// The fitted triceratops, framed automatically (as `inkline render triceratops.off`), 640×480.
+HatchFixture* fixture() {
+  static std::unique_ptr<HatchFixture> f;
+  if (f) return f.get();
+  const std::string file = std::string(INKLINE_SOURCE_DIR) + "/samples/meshes/triceratops.off";
+  if (!std::filesystem::exists(file)) return nullptr;
+  Scene s;
+  s.source = file;
+  s.meshes.push_back({file, glm::dmat4(1.0), true});
+  s.camera.width = 640;
+  s.camera.height = 480;
+  f = std::make_unique<HatchFixture>();
+  f->scene = prepare_scene(s);
+  f->ids = std::make_unique<IdRenderer>(f->scene.geometry);
+  f->hatch = std::make_unique<HatchRenderer>(f->scene.geometry, ToneOptions{});
+  f->lines = render_frame(f->scene.geometry, *f->ids, f->scene.camera, FrameOptions{});
+  return f.get();
+}
+
+// part: "all" (tone + direction + silhouette images + placement + final), "images", "place".
+void hatch(benchmark::State& state, const std::string& part) {
+  HatchFixture* f = fixture();
+  if (!f) {
+    state.SkipWithError("mesh missing: run samples/fetch-meshes.sh");
+    return;
+  }
+  HatchOptions opt;
+  opt.density = double(state.range(0)) / 100.0;
+  const Camera& cam = f->scene.camera;
+  const std::vector<Stroke>& lines = f->lines.frame.layers[0].strokes;
+  const ToneImage tone = f->hatch->tone.render(cam, opt.light_dir);
+  const DirectionImage dir = f->hatch->direction.render(cam);
+  const SilhouetteImage sil = silhouette_image(lines, cam.width, cam.height);
+  double strokes = 0, error = 0;
+  for (auto _ : state) {
+    if (part == "all") {
+      FrameStats st;
+      HatchFrame h = hatch_frame(f->scene.geometry, *f->hatch, cam, lines, opt, st);
+      strokes = double(h.strokes.size());
+      error = h.tone_error;
+      benchmark::DoNotOptimize(h);
+    } else if (part == "images") {
+      benchmark::DoNotOptimize(f->hatch->tone.render(cam, opt.light_dir));
+      benchmark::DoNotOptimize(f->hatch->direction.render(cam));
+    } else {
+      HatchPlacement p = place_strokes(tone, dir, sil, opt);
+      strokes = double(p.strokes.size());
+      const Layer layer = final_strokes(p.strokes, sil, tone, opt);
+      error = compare_tone(layer.strokes, tone).error;  // honest measure, as hatch_frame
+      benchmark::DoNotOptimize(layer);
+    }
+  }
+  state.counters["strokes"] = strokes;
+  state.counters["tone_error"] = error;
+}
+
+const bool registered = [] {
+  benchmark::RegisterBenchmark("hatch/triceratops_640x480/all", [](benchmark::State& s) { hatch(s, "all"); })
+      ->Arg(100)->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("hatch/triceratops_640x480/images", [](benchmark::State& s) { hatch(s, "images"); })
+      ->Arg(100)->Unit(benchmark::kMillisecond);
+  // Placement + final strokes against the density (Arg = density × 100).
+  benchmark::RegisterBenchmark("hatch/triceratops_640x480/place", [](benchmark::State& s) { hatch(s, "place"); })
+      ->Arg(25)->Arg(50)->Arg(75)->Arg(100)->Arg(200)->Arg(400)->Unit(benchmark::kMillisecond);
+  return true;
+}();
+
+}  // namespace

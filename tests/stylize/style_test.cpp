@@ -1,0 +1,55 @@
+// Presets and the pattern / texture file readers.
+#include "stylize/style.h"
+
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "core/errors.h"
+
+using namespace inkline;
+
+namespace {
+
+std::string write_tmp(const std::string& name, const std::string& text) {
+  const auto path = std::filesystem::temp_directory_path() / ("inkline-style-test-" + name);
+  std::ofstream(path, std::ios::binary) << text;
+  return path.string();
+}
+
+}  // namespace
+
+TEST(style_preset, every_name_is_known_and_modes_as_documented) {
+  for (const auto& name : style_preset_names()) EXPECT_EQ(style_preset(name).silhouette.name, name);
+  EXPECT_EQ(style_preset("ink").silhouette.mode, StrokeMode::Outline);
+  EXPECT_EQ(style_preset("brush").silhouette.mode, StrokeMode::Outline);
+  EXPECT_EQ(style_preset("sketchy").silhouette.mode, StrokeMode::Centerline);
+  EXPECT_EQ(style_preset("technical").silhouette.mode, StrokeMode::Centerline);
+  EXPECT_LT(style_preset("ink").crease.width_px, style_preset("ink").silhouette.width_px);
+  EXPECT_THROW(style_preset("charcoal"), InputError);
+}
+
+TEST(read_wiggle_pattern, pairs_and_single_offsets) {
+  const auto p = read_wiggle_pattern(write_tmp("w.txt", "# d w\n0 0\n0.5 -0.25\n\n-1  # only d\n"));
+  ASSERT_EQ(p.size(), 3u);
+  EXPECT_EQ(p[1], glm::dvec2(0.5, -0.25));
+  EXPECT_EQ(p[2], glm::dvec2(-1.0, 0.0));
+  EXPECT_THROW(read_wiggle_pattern(write_tmp("w2.txt", "0 0\n2 0\n")), InputError);
+  EXPECT_THROW(read_wiggle_pattern(write_tmp("w3.txt", "0 0\nx\n")), InputError);
+  EXPECT_THROW(read_wiggle_pattern(write_tmp("w4.txt", "0.1\n")), InputError);
+}
+
+TEST(read_texture_profile, text_and_pgm) {
+  EXPECT_EQ(read_texture_profile(write_tmp("t.txt", "1 0.5\n# c\n0\n")), (std::vector<double>{1, 0.5, 0}));
+  EXPECT_THROW(read_texture_profile(write_tmp("t2.txt", "1.5\n")), InputError);
+  // P2: 3 x 2, columns (255, 0), (255, 255), (0, 0) -> 0.5, 1, 0.
+  const auto a = read_texture_profile(write_tmp("t.pgm", "P2\n# c\n3 2\n255\n255 255 0\n0 255 0\n"));
+  EXPECT_EQ(a, (std::vector<double>{0.5, 1.0, 0.0}));
+  const std::string bin = std::string("P5\n2 1\n255\n") + char(255) + char(51);
+  const auto b = read_texture_profile(write_tmp("t5.pgm", bin));
+  ASSERT_EQ(b.size(), 2u);
+  EXPECT_DOUBLE_EQ(b[0], 1.0);
+  EXPECT_DOUBLE_EQ(b[1], 0.2);
+  EXPECT_THROW(read_texture_profile(write_tmp("t6.pgm", "P5\n4 1\n255\n")), InputError);
+}
