@@ -74,13 +74,15 @@ IdRenderer::IdRenderer(const MeshGeometry& g) : impl_(std::make_unique<Impl>()) 
   glBindVertexArray(0);
   gl::check("uploading the mesh");
 
-  // Draw once at 1×1 so that llvmpipe compiles the shaders now (tens of ms) rather than in
-  // the first frame's timing.
+  // Draw once, faces and a line, so that llvmpipe compiles its shaders and rasterizers now
+  // (tens of ms) rather than in the first frame's timing.
   Camera warm_up;
-  warm_up.width = warm_up.height = 1;
+  warm_up.width = warm_up.height = 16;
   warm_up.near_plane = 0.1;
   warm_up.far_plane = 10.0;
-  render(warm_up, g, {}, 1.0);
+  std::vector<FeatureEdge> one_line;
+  if (!g.edges.empty()) one_line.push_back({0, EdgeKind::Silhouette});
+  render(warm_up, g, one_line, 1.0);
 }
 
 IdRenderer::~IdRenderer() {
