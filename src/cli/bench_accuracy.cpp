@@ -101,7 +101,7 @@ int bench_accuracy_command(int argc, char** argv) {
     for (int size : sizes) {
       Scene s;
       s.source = file;
-      s.meshes.push_back({file, glm::dmat4(1.0), true});
+      s.meshes.push_back(fitted_mesh(file));
       s.camera_given = true;
       s.camera.width = s.camera.height = size;
       const PreparedScene scene = prepare_scene(s);

@@ -28,7 +28,7 @@ Scene make_scene(const RenderArgs& a) {
     scene = load_scene(a.input);
   } else {
     scene.source = a.input;
-    scene.meshes.push_back({a.input, glm::dmat4(1.0), true});
+    scene.meshes.push_back(fitted_mesh(a.input));
   }
   Camera& cam = scene.camera;
   if (a.eye || a.target || a.up) {

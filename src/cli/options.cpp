@@ -64,8 +64,8 @@ Linking (docs/pipeline.md, "Overlap correction and linking"):
 
 Hatching (docs/pipeline.md, "Hatching"):
   --hatch             shade the surfaces with pen strokes matching the Lambert tone (off)
-  --light X,Y,Z       direction towards the infinite light (default: the scene's, -1,1,2)
-  --hatch-density D   stroke density: larger = more, closer strokes (default 1)
+  --light X,Y,Z       direction towards the infinite light (default: the scene's, -1,-2,2)
+  --hatch-density D   stroke density: below 1 sparser and lighter; from 1 up the tone is matched (default 1)
   --hatch-min-length PX  strokes shorter than this are dropped (default 4)
   --hatch-steps N     1 px steps from the centre point along the stroke, each way (default 10)
   --hatch-tolerance T stop when the largest tone difference (0-255) is below T (default 24)

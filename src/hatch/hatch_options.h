@@ -11,7 +11,7 @@ namespace inkline {
 
 struct HatchOptions {
   bool enabled = false;                 // --hatch
-  glm::dvec3 light_dir{-1.0, 1.0, 2.0}; // world direction towards the infinite light (Scene::light_dir)
+  glm::dvec3 light_dir{-1.0, -2.0, 2.0}; // world direction towards the infinite light (Scene::light_dir)
   ToneOptions tone;                     // tone image: ambient, shadow map
 
   /// The paper's density parameter: small → strokes spread sparsely, large → densely packed.

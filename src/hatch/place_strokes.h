@@ -34,7 +34,8 @@ struct HatchPlacement {
   std::vector<HatchStroke> strokes;
   std::vector<float> difference;   // final difference image (tone target − blurred strokes)
   std::vector<uint8_t> render;     // render image: the quadratic strokes drawn with the pen, 255 white … 0 black
-  double tone_error = 0.0;         // mean |difference| over object pixels [0–255]
+  double tone_error = 0.0;         // placement's own model: mean |difference| over object pixels [0–255]
+                                   // (the figure of merit is compare_tone, hatch/tone_error.h)
   size_t rejected = 0;             // centre points tried and dropped (too short)
   size_t previous_kept = 0;        // strokes of `previous` placed again
 };

@@ -28,6 +28,14 @@ struct SceneMesh {
   StyleChoice style;            // <mesh style silhouette-style …>
 };
 
+/// A mesh file as a bare-mesh scene takes it: fitted, no other transform.
+inline SceneMesh fitted_mesh(std::string file) {
+  SceneMesh m;
+  m.file = std::move(file);
+  m.fit = true;
+  return m;
+}
+
 struct LineOptions {
   EdgeKind kinds = EdgeKind::All;  // which kinds are drawn
   double crease_angle_deg = 60.0;  // dihedral angle above which an edge is a crease
@@ -54,7 +62,7 @@ struct Scene {
   std::vector<SceneMesh> meshes;
   Camera camera;                      // its width/height are the output size [px]
   bool camera_given = false;          // false: frame the fitted meshes automatically
-  glm::dvec3 light_dir{-1.0, 1.0, 2.0};  // direction towards the infinite light (world)
+  glm::dvec3 light_dir{-1.0, -2.0, 2.0};  // towards the infinite light (world): upper left of the default eye
   LineOptions lines;
   LinkOptions link;                   // <link>: overlap correction, linking, smoothing
   double id_scale = 1.0;              // ID-image resolution / output resolution

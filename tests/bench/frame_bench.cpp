@@ -27,7 +27,7 @@ Fixture* load(const std::string& name, int size) {
   if (!std::filesystem::exists(file)) return nullptr;
   Scene s;
   s.source = file;
-  s.meshes.push_back({file, glm::dmat4(1.0), true});
+  s.meshes.push_back(fitted_mesh(file));
   s.camera_given = true;
   s.camera.width = s.camera.height = size;
   auto* f = new Fixture{prepare_scene(s), nullptr};

@@ -36,7 +36,7 @@ HatchFixture* fixture() {
   if (!std::filesystem::exists(file)) return nullptr;
   Scene s;
   s.source = file;
-  s.meshes.push_back({file, glm::dmat4(1.0), true});
+  s.meshes.push_back(fitted_mesh(file));
   s.camera.width = 640;
   s.camera.height = 480;
   f = std::make_unique<HatchFixture>();
@@ -47,7 +47,8 @@ HatchFixture* fixture() {
   return f.get();
 }
 
-// part: "all" (tone + direction + silhouette images + placement + final), "images", "place".
+// part: "all" (tone + direction + silhouette images + placement + final + tone_error), "images",
+// "place" / "place_steps" (placement + final strokes + tone_error).
 void hatch(benchmark::State& state, const std::string& part) {
   HatchFixture* f = fixture();
   if (!f) {
@@ -55,7 +56,8 @@ void hatch(benchmark::State& state, const std::string& part) {
     return;
   }
   HatchOptions opt;
-  opt.density = double(state.range(0)) / 100.0;
+  if (part == "place_steps") opt.steps = int(state.range(0));
+  else opt.density = double(state.range(0)) / 100.0;
   const Camera& cam = f->scene.camera;
   const std::vector<Stroke>& lines = f->lines.frame.layers[0].strokes;
   const ToneImage tone = f->hatch->tone.render(cam, opt.light_dir);
@@ -92,6 +94,9 @@ const bool registered = [] {
   // Placement + final strokes against the density (Arg = density × 100).
   benchmark::RegisterBenchmark("hatch/triceratops_640x480/place", [](benchmark::State& s) { hatch(s, "place"); })
       ->Arg(25)->Arg(50)->Arg(75)->Arg(100)->Arg(200)->Arg(400)->Unit(benchmark::kMillisecond);
+  // The same against --hatch-steps (Arg = steps each way): more, shorter strokes, same tone.
+  benchmark::RegisterBenchmark("hatch/triceratops_640x480/place_steps", [](benchmark::State& s) { hatch(s, "place_steps"); })
+      ->Arg(3)->Arg(5)->Arg(10)->Arg(20)->Unit(benchmark::kMillisecond);
   return true;
 }();
 

@@ -38,7 +38,7 @@ LinkInput* input(const std::string& name) {
   if (!std::filesystem::exists(file)) return nullptr;
   Scene s;
   s.source = file;
-  s.meshes.push_back({file, glm::dmat4(1.0), true});
+  s.meshes.push_back(fitted_mesh(file));
   s.camera_given = true;  // the foundation camera: eye (2.5,-2.5,1.8) as given
   slot = std::make_unique<LinkInput>();
   slot->scene = prepare_scene(s);

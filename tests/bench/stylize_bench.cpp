@@ -34,7 +34,7 @@ StylizeFixture* triceratops() {
   if (!std::filesystem::exists(file)) return nullptr;
   Scene s;
   s.source = file;
-  s.meshes.push_back({file, glm::dmat4(1.0), true});
+  s.meshes.push_back(fitted_mesh(file));
   s.camera_given = true;
   s.camera.width = s.camera.height = 512;
   f = std::make_unique<StylizeFixture>();

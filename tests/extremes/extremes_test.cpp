@@ -113,7 +113,9 @@ TEST_P(EdgeOn, end_on_edge_and_edge_on_face_give_a_line_and_no_nan) {
   for (const Segment& s : b.exact.segments) {
     const MeshEdge& e = g.edges[s.edge];
     const bool end_on = g.positions[e.v0].y == 0.5 && g.positions[e.v1].y == 0.5;
-    if (end_on) EXPECT_LT(glm::length(s.b - s.a), 1e-6);
+    if (end_on) {
+      EXPECT_LT(glm::length(s.b - s.a), 1e-6);
+    }
   }
   // The plane's near border edge (x = 0.5) spans the whole line of the plane's image.
   ASSERT_FALSE(b.exact.segments.empty());

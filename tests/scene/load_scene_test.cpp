@@ -149,16 +149,18 @@ TEST(load_scene, samples_load) {
     ASSERT_FALSE(s.meshes.empty());
     EXPECT_TRUE(s.camera_given);
     EXPECT_FALSE(s.output.patterns.empty());
-    if (fs::exists(samples / "meshes")) EXPECT_TRUE(fs::exists(s.meshes[0].file)) << s.meshes[0].file;
+    if (fs::exists(samples / "meshes")) {
+      EXPECT_TRUE(fs::exists(s.meshes[0].file)) << s.meshes[0].file;
+    }
   }
   EXPECT_GE(count, 6);
 }
 
 TEST(load_scene, triceratops_sample_is_the_default_scene) {
   const Scene s = load_scene((fs::path(INKLINE_SOURCE_DIR) / "samples/triceratops.xml").string());
-  expect_near(s.camera.eye, {2.5, -2.5, 1.8});
+  expect_near(s.camera.eye, {1.6, 0.8, 1.6});  // the mesh is Y-up: standing, front right
   expect_near(s.camera.target, {0, 0, 0});
-  expect_near(s.camera.up, {0, 0, 1});
+  expect_near(s.camera.up, {0, 1, 0});
   EXPECT_DOUBLE_EQ(s.camera.fovy_deg, 35.0);
   EXPECT_EQ(s.camera.width, 512);
   EXPECT_EQ(s.camera.height, 512);

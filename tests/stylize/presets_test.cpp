@@ -37,7 +37,7 @@ std::unique_ptr<TestScene> triceratops_scene() {
   if (!std::filesystem::exists(file)) return nullptr;
   Scene sc;
   sc.source = file;
-  sc.meshes.push_back({file, glm::dmat4(1.0), true});
+  sc.meshes.push_back(fitted_mesh(file));
   sc.camera_given = true;  // the default camera of the issue commands, 512²
   PreparedScene p = prepare_scene(sc);
   auto s = std::make_unique<TestScene>();

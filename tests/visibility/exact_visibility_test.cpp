@@ -191,7 +191,7 @@ TEST(exact_visibility, matches_id_image_at_id_scale_4_on_triceratops) {
   if (!std::filesystem::exists(file)) GTEST_SKIP() << "run samples/fetch-meshes.sh";
   Scene s;
   s.source = file;
-  s.meshes.push_back({file, glm::dmat4(1.0), true});
+  s.meshes.push_back(fitted_mesh(file));
   s.camera_given = true;
   const PreparedScene scene = prepare_scene(s);
   IdRenderer ids(scene.geometry);
