@@ -2,6 +2,7 @@
 // message and an exit code (2 bad input, 1 internal failure).
 #include <filesystem>
 #include <iostream>
+#include <memory>
 
 #include "cli/diff_command.h"
 #include "cli/options.h"
@@ -64,11 +65,8 @@ Scene make_scene(const RenderArgs& a) {
   return scene;
 }
 
-int render(const RenderArgs& args) {
-  Timer total;
-  const Scene scene = make_scene(args);
-  const PreparedScene prepared = prepare_scene(scene);
-
+// The frame options: the scene's settings, then the command line over them.
+FrameOptions frame_options(const Scene& scene, const RenderArgs& args) {
   FrameOptions opt;
   opt.detect.kinds = scene.lines.kinds;
   opt.detect.crease_angle_deg = scene.lines.crease_angle_deg;
@@ -99,9 +97,23 @@ int render(const RenderArgs& args) {
   if (args.hatch_steps) opt.hatch.steps = *args.hatch_steps;
   if (args.hatch_tolerance) opt.hatch.tolerance = *args.hatch_tolerance;
   if (args.hatch_wiggle_px) opt.hatch.wiggle_px = *args.hatch_wiggle_px;
+  return opt;
+}
 
+int render(const RenderArgs& args) {
+  Timer total;
+  const Scene scene = make_scene(args);
+  const PreparedScene prepared = prepare_scene(scene);
+
+  const FrameOptions opt = frame_options(scene, args);
+
+  // OpenGL context, mesh uploads, shader compilation: once per scene, not per frame.
+  Timer gl_setup;
   IdRenderer ids(prepared.geometry);
-  FrameResult result = render_frame(prepared.geometry, ids, prepared.camera, opt);
+  std::unique_ptr<HatchRenderer> hatch;
+  if (opt.hatch.enabled) hatch = std::make_unique<HatchRenderer>(prepared.geometry, opt.hatch.tone);
+  const double gl_setup_ms = gl_setup.ms();
+  FrameResult result = render_frame(prepared.geometry, ids, prepared.camera, opt, 1, hatch.get());
 
   Timer t;
   std::vector<std::string> written;
@@ -115,6 +127,7 @@ int render(const RenderArgs& args) {
   FrameStats stats;
   stats.frame = result.stats.frame;
   stats.add_ms("load", prepared.load_ms);
+  stats.add_ms("gl_setup", gl_setup_ms);
   for (const auto& kv : result.stats.ms) stats.ms.push_back(kv);
   stats.add_ms("export", export_ms);
   stats.add_ms("total", total.ms());
