@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/tolerances.h"
+#include "geom/clip.h"
 #include "geom/predicates.h"
 
 namespace inkline {
@@ -12,32 +13,6 @@ namespace {
 using geom::Orientation;
 
 double cross2(glm::dvec2 a, glm::dvec2 b) { return a.x * b.y - a.y * b.x; }
-
-// Clips [t0, t1] of a clip-space segment to the half-space d >= 0, d linear (d0 at 0, d1 at 1).
-bool clip_plane(double d0, double d1, double& t0, double& t1) {
-  if (d0 < 0 && d1 < 0) return false;
-  if (d0 >= 0 && d1 >= 0) return true;
-  const double t = d0 / (d0 - d1);
-  if (d0 < 0) t0 = std::max(t0, t);
-  else t1 = std::min(t1, t);
-  return t0 <= t1;
-}
-
-// Liang–Barsky: clips the parameter range [s0, s1] of p0 -> p1 to the box [lo, hi].
-bool clip_box(glm::dvec2 p0, glm::dvec2 p1, glm::dvec2 lo, glm::dvec2 hi, double& s0, double& s1) {
-  const glm::dvec2 d = p1 - p0;
-  for (int k = 0; k < 2; ++k) {
-    if (d[k] == 0.0) {
-      if (p0[k] < lo[k] || p0[k] > hi[k]) return false;
-      continue;
-    }
-    double a = (lo[k] - p0[k]) / d[k], b = (hi[k] - p0[k]) / d[k];
-    if (a > b) std::swap(a, b);
-    s0 = std::max(s0, a);
-    s1 = std::min(s1, b);
-  }
-  return s0 <= s1;
-}
 
 // Sutherland–Hodgman against one homogeneous half-space dist(c) >= 0.
 template <class Dist>
@@ -184,9 +159,9 @@ std::vector<Segment> exact_visibility(const MeshGeometry& g, const Camera& cam,
 
     // Clip the edge to the near and far planes and w > 0, then to the image.
     double t0 = 0.0, t1 = 1.0;
-    if (!clip_plane(c0.z + c0.w, c1.z + c1.w, t0, t1) ||
-        !clip_plane(c0.w - c0.z, c1.w - c1.z, t0, t1) ||
-        (!cam.orthographic && !clip_plane(c0.w - tol::kMinClipW, c1.w - tol::kMinClipW, t0, t1)))
+    if (!geom::clip_half_space(c0.z + c0.w, c1.z + c1.w, t0, t1) ||
+        !geom::clip_half_space(c0.w - c0.z, c1.w - c1.z, t0, t1) ||
+        (!cam.orthographic && !geom::clip_half_space(c0.w - tol::kMinClipW, c1.w - tol::kMinClipW, t0, t1)))
       continue;
     const glm::dvec4 q0 = c0 + (c1 - c0) * t0, q1 = c0 + (c1 - c0) * t1;
     const glm::dvec3 p0 = clip_to_image(q0, W, H), p1 = clip_to_image(q1, W, H);
@@ -194,7 +169,7 @@ std::vector<Segment> exact_visibility(const MeshGeometry& g, const Camera& cam,
     const double len2 = glm::dot(AB, AB);
     if (!(len2 > 0.0) || !std::isfinite(len2)) continue;  // seen end-on: no segment
     double s0 = 0.0, s1 = 1.0;
-    if (!clip_box(A, B, glm::dvec2(0.0), glm::dvec2(W, H), s0, s1)) continue;
+    if (!geom::clip_box(A, B, glm::dvec2(0.0), glm::dvec2(W, H), s0, s1)) continue;
     if (std::sqrt(len2) * (s1 - s0) < tol::kExactMinLengthPx) continue;
 
     // Screen parameter s -> edge parameter t (perspective-correct), and back.

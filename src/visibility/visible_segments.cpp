@@ -4,38 +4,9 @@
 #include <cmath>
 
 #include "core/tolerances.h"
+#include "geom/clip.h"
 
 namespace inkline {
-namespace {
-
-// Clips the parameter range [t0, t1] of the clip-space segment c0 -> c1 to the half-space
-// a * c >= 0 (one plane of the view volume). Returns false when nothing is left.
-bool clip_plane(double d0, double d1, double& t0, double& t1) {
-  if (d0 < 0 && d1 < 0) return false;
-  if (d0 >= 0 && d1 >= 0) return true;
-  const double t = d0 / (d0 - d1);
-  if (d0 < 0) t0 = std::max(t0, t);
-  else t1 = std::min(t1, t);
-  return t0 <= t1;
-}
-
-// Liang–Barsky: clips the screen-space parameter range [s0, s1] of p0 -> p1 to a box.
-bool clip_box(glm::dvec2 p0, glm::dvec2 p1, glm::dvec2 lo, glm::dvec2 hi, double& s0, double& s1) {
-  const glm::dvec2 d = p1 - p0;
-  for (int k = 0; k < 2; ++k) {
-    if (d[k] == 0.0) {
-      if (p0[k] < lo[k] || p0[k] > hi[k]) return false;
-      continue;
-    }
-    double a = (lo[k] - p0[k]) / d[k], b = (hi[k] - p0[k]) / d[k];
-    if (a > b) std::swap(a, b);
-    s0 = std::max(s0, a);
-    s1 = std::min(s1, b);
-  }
-  return s0 <= s1;
-}
-
-}  // namespace
 
 VisibleSegments visible_segments(const IdImage& img, const MeshGeometry& g, const Camera& cam,
                                  const std::vector<FeatureEdge>& features,
@@ -62,9 +33,9 @@ VisibleSegments visible_segments(const IdImage& img, const MeshGeometry& g, cons
 
     // Clip the edge to the near and far planes (-w <= z <= w) and to w > 0.
     double t0 = 0.0, t1 = 1.0;
-    if (!clip_plane(c0.z + c0.w, c1.z + c1.w, t0, t1) ||
-        !clip_plane(c0.w - c0.z, c1.w - c1.z, t0, t1) ||
-        !clip_plane(c0.w - tol::kMinClipW, c1.w - tol::kMinClipW, t0, t1))
+    if (!geom::clip_half_space(c0.z + c0.w, c1.z + c1.w, t0, t1) ||
+        !geom::clip_half_space(c0.w - c0.z, c1.w - c1.z, t0, t1) ||
+        !geom::clip_half_space(c0.w - tol::kMinClipW, c1.w - tol::kMinClipW, t0, t1))
       continue;
     const glm::dvec4 q0 = c0 + (c1 - c0) * t0, q1 = c0 + (c1 - c0) * t1;
     const glm::dvec3 p0 = clip_to_image(q0, W, H), p1 = clip_to_image(q1, W, H);
@@ -72,7 +43,7 @@ VisibleSegments visible_segments(const IdImage& img, const MeshGeometry& g, cons
     // Restrict the scan to the image, widened by the probe radius.
     double s0 = 0.0, s1 = 1.0;
     const glm::dvec2 a(p0), b(p1);
-    if (!clip_box(a, b, glm::dvec2(-R - 1), glm::dvec2(W + R + 1, H + R + 1), s0, s1)) continue;
+    if (!geom::clip_box(a, b, glm::dvec2(-R - 1), glm::dvec2(W + R + 1, H + R + 1), s0, s1)) continue;
 
     // Screen parameter s -> edge parameter t (perspective-correct) and NDC depth.
     auto edge_t = [&](double s) {
