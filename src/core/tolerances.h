@@ -25,6 +25,13 @@ constexpr double kScanStepPx = 1.0;  // [ID-image px]
 /// edge's (unclipped) end is extended to the end.
 constexpr double kLineEndSlackPx = 1.0;  // [ID-image px]
 
+/// Linking: a segment whose visible run stops at most this short of its edge's end may be
+/// linked from that end (the ID image's lines drop pixels at their ends, the scan misses a
+/// few, a sub-pixel feature edge may show none). Measured on the sphere at id-scale 1: runs
+/// stopping 1.45–2.43 px short left the last gaps; 2.0 closed 3 of 6 views, 2.5 all 6
+/// (docs/pipeline.md, "Linking").
+constexpr double kLinkVertexSlackPx = 2.5;  // [ID-image px]
+
 /// Clip-space w below which a point counts as at or behind the eye (perspective).
 constexpr double kMinClipW = 1e-12;  // [clip units]
 

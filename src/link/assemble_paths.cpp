@@ -9,11 +9,16 @@ void add_point(Path& p, glm::dvec2 x, double z) {
   p.depth.push_back(z);
 }
 
+void add_via(Path& p, const std::vector<LinkVia>& via, size_t end) {
+  if (end < via.size() && via[end].has_via) add_point(p, via[end].point, via[end].depth);
+}
+
 }  // namespace
 
 std::vector<Path> assemble_paths(const std::vector<Segment>& segs,
                                  const std::vector<SegmentEnd>& links,
-                                 const std::vector<uint32_t>& edge_mesh) {
+                                 const std::vector<uint32_t>& edge_mesh,
+                                 const std::vector<LinkVia>& via) {
   const size_t n = segs.size();
   std::vector<uint8_t> visited(n, 0);
   std::vector<Path> paths;
@@ -32,12 +37,17 @@ std::vector<Path> assemble_paths(const std::vector<Segment>& segs,
       path.kind = path.kind | s.kind;
       if (e == 0) add_point(path, s.a, s.za), add_point(path, s.b, s.zb);
       else add_point(path, s.b, s.zb), add_point(path, s.a, s.za);
-      const SegmentEnd next = links[2 * size_t(cur) + size_t(1 - e)];
+      const size_t out_end = 2 * size_t(cur) + size_t(1 - e);
+      const SegmentEnd next = links[out_end];
       if (next.seg < 0) break;
+      add_via(path, via, out_end);
+      const size_t in_end = 2 * size_t(next.seg) + next.end;
       if (visited[size_t(next.seg)]) {
         path.closed = next.seg == start;
+        if (path.closed) add_via(path, via, in_end);
         break;
       }
+      add_via(path, via, in_end);
       cur = next.seg;
       e = next.end;
     }

@@ -20,8 +20,17 @@ struct SegmentEnd {
 /// and emitted as a closed path. Consecutive segments meeting exactly share one point; a gap
 /// between them becomes a straight piece of the path. Every segment is in exactly one path.
 /// A path's mesh is edge_mesh[edge] of its first segment (0 when edge_mesh lacks it).
+/// via (empty, or one entry per segment end like links): when via[2 i + e] has_via, the
+/// path passes through via[2 i + e].point right next to end e of segment i, on the way to
+/// or from its partner (the end extended to its edge's end; see link_segments).
+struct LinkVia {
+  bool has_via = false;
+  glm::dvec2 point{0.0};  // [output px]
+  double depth = 0.0;     // NDC depth at point
+};
 std::vector<Path> assemble_paths(const std::vector<Segment>& segs,
                                  const std::vector<SegmentEnd>& links,
-                                 const std::vector<uint32_t>& edge_mesh);
+                                 const std::vector<uint32_t>& edge_mesh,
+                                 const std::vector<LinkVia>& via = {});
 
 }  // namespace inkline

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <utility>
 
+#include "core/tolerances.h"
 #include "geom/predicates.h"
 #include "link/assemble_paths.h"
 
@@ -15,6 +16,8 @@ constexpr double kPi = 3.14159265358979323846;
 struct Link {
   SegmentEnd other;
   double theta_deg = 0.0;  // angle of this link
+  double gap_px = 0.0;     // distance between the linked endpoints [output px]
+  LinkVia via;             // point the path passes through next to this end, if any
 };
 
 class Linker {
@@ -26,6 +29,7 @@ class Linker {
     for (size_t i = 0; i < segs.size(); ++i) by_edge_.emplace_back(segs[i].edge, int32_t(i));
     std::sort(by_edge_.begin(), by_edge_.end());
     if (!img_) build_end_grid();
+    vertex_slack_px_ = img_ ? tol::kLinkVertexSlackPx / std::min(img_->scale_x, img_->scale_y) : 0.0;
   }
 
   std::vector<Path> run() {
@@ -42,8 +46,9 @@ class Linker {
           if (links_[idx(s, e)].other.seg < 0) try_end(s, e);
     }
     std::vector<SegmentEnd> ends(links_.size());
-    for (size_t i = 0; i < links_.size(); ++i) ends[i] = links_[i].other;
-    return assemble_paths(segs_, ends, g_.edge_mesh);
+    std::vector<LinkVia> via(links_.size());
+    for (size_t i = 0; i < links_.size(); ++i) ends[i] = links_[i].other, via[i] = links_[i].via;
+    return assemble_paths(segs_, ends, g_.edge_mesh, via);
   }
 
  private:
@@ -119,6 +124,85 @@ class Linker {
     return edge < g_.edge_mesh.size() ? g_.edge_mesh[edge] : 0;
   }
 
+  // Where end e of s would reach the end of its edge: the point at edge parameter 0 (e = 0)
+  // or 1 (e = 1) on the segment's line, by the segment's own t (affine in image space: the
+  // perspective error over the slack is far below a pixel). False when s's parameters are
+  // degenerate or that point lies more than the slack beyond the end.
+  bool edge_end(int32_t s, int e, glm::dvec2& point, double& depth) const {
+    const Segment& S = segs_[size_t(s)];
+    const double dt = S.tb - S.ta;
+    if (!(dt > 0.0)) return false;
+    const double t_end = e == 0 ? 0.0 : 1.0;
+    if ((e == 0 ? S.ta : S.tb) == t_end) {  // the segment reaches its edge's end
+      point = end(s, e);
+      depth = e == 0 ? S.za : S.zb;
+      return true;
+    }
+    const double u = (t_end - S.ta) / dt;  // along a -> b
+    point = S.a + (S.b - S.a) * u;
+    depth = S.za + (S.zb - S.za) * u;
+    return glm::length(point - end(s, e)) <= vertex_slack_px_;
+  }
+
+  // Departure from Figure 5 (docs/pipeline.md, "Linking"): a segment's end may also be
+  // taken at its edge's end when the visible run stops at most tol::kLinkVertexSlackPx
+  // short of it (the ID image's lines drop pixels at their ends, the visibility scan misses
+  // a few, and a tiny feature edge between two may show none). D is the smallest distance
+  // between the ends so taken whose segments, so extended, do not overlap, and the path
+  // passes through the extended ends. Two ends at one shared mesh vertex meet there (D = 0).
+  struct Meeting {
+    double gap = 0.0;
+    LinkVia at_s, at_n;  // points the path passes through after end e of s, before end f of n
+  };
+  Meeting meeting(int32_t s, int e, int32_t n, int f) const {
+    const Segment& S = segs_[size_t(s)];
+    const Segment& N = segs_[size_t(n)];
+    const glm::dvec2 p = end(s, e), q = end(n, f);
+    Meeting best;
+    best.gap = glm::length(q - p);
+    if (vertex_slack_px_ <= 0.0 || best.gap == 0.0) return best;
+    LinkVia xs, xn;  // extended ends
+    const bool reach_s = edge_end(s, e, xs.point, xs.depth);
+    const bool reach_n = edge_end(n, f, xn.point, xn.depth);
+    xs.has_via = reach_s && xs.point != p;
+    xn.has_via = reach_n && xn.point != q;
+    if (reach_s && reach_n && S.edge != N.edge && S.edge < g_.edges.size() && N.edge < g_.edges.size()) {
+      const MeshEdge& es = g_.edges[S.edge];
+      const MeshEdge& en = g_.edges[N.edge];
+      if ((e == 0 ? es.v0 : es.v1) == (f == 0 ? en.v0 : en.v1)) {
+        // One vertex, as seen from the segment stopping nearer to it (none needed when
+        // that one reaches it), so the path never steps back.
+        best.gap = 0.0;
+        if (glm::length(xs.point - p) <= glm::length(xn.point - q)) best.at_s = xs;
+        else best.at_n = xn;
+        return best;
+      }
+    }
+    const glm::dvec2 s_far = end(s, 1 - e), n_far = end(n, 1 - f);
+    for (int use_s = 0; use_s < 2; ++use_s)
+      for (int use_n = 0; use_n < 2; ++use_n) {
+        if ((use_s && !xs.has_via) || (use_n && !xn.has_via) || (!use_s && !use_n)) continue;
+        const glm::dvec2 x = use_s ? xs.point : p, y = use_n ? xn.point : q;
+        if (geom::projects_strictly_inside(y, s_far, x) || geom::projects_strictly_inside(x, y, n_far))
+          continue;  // the extended segments overlap
+        const double gap = glm::length(y - x);
+        if (gap >= best.gap) continue;
+        best.gap = gap;
+        best.at_s = use_s ? xs : LinkVia{};
+        best.at_n = use_n ? xn : LinkVia{};
+      }
+    return best;
+  }
+
+  // Figure 5's "θ <= angle of the current neighbour", with the tie the paper leaves open
+  // broken by the gap: among equally aligned candidates the nearer one wins, so a chain of
+  // collinear pieces (one edge's visible runs) links piece to piece instead of skipping a
+  // short piece lying in the gap, which would be left as a path of its own. A candidate
+  // neither better aligned nor nearer than the current neighbour does not replace it.
+  static bool beats(double theta, double gap, const Link& cur) {
+    return theta < cur.theta_deg || (theta == cur.theta_deg && gap < cur.gap_px);
+  }
+
   // Figure 5, for end e of s and end f of n.
   void check_match(int32_t s, int e, int32_t n, int f) {
     if (links_[idx(s, 0)].other.seg == n || links_[idx(s, 1)].other.seg == n) return;
@@ -128,20 +212,27 @@ class Linker {
     // Directions of travel: out of s through e, into n through f.
     const glm::dvec2 u = e == 1 ? S.b - S.a : S.a - S.b;
     const glm::dvec2 v = f == 0 ? N.b - N.a : N.a - N.b;
-    const double theta = std::atan2(std::fabs(u.x * v.y - u.y * v.x), glm::dot(u, v)) * 180.0 / kPi;
+    // Two visible runs of one edge lie on its one image-space line: their angle is 0 by
+    // construction (computing it from the rounded endpoints gives noise of ~1e-6°, which
+    // would decide between equally aligned candidates at random).
+    const double theta = S.edge == N.edge && glm::dot(u, v) > 0.0
+                             ? 0.0
+                             : std::atan2(std::fabs(u.x * v.y - u.y * v.x), glm::dot(u, v)) * 180.0 / kPi;
     if (theta >= opt_.max_angle_deg) return;
     const glm::dvec2 p = end(s, e), q = end(n, f);
     if (geom::projects_strictly_inside(q, S.a, S.b) || geom::projects_strictly_inside(p, N.a, N.b))
       return;  // the endpoints overlap
-    if (glm::length(q - p) > opt_.max_gap_px) return;
+    const Meeting m = meeting(s, e, n, f);
+    const double gap = m.gap;
+    if (gap > opt_.max_gap_px) return;
     const Link& ls = links_[idx(s, e)];
     const Link& ln = links_[idx(n, f)];
-    if (ls.other.seg >= 0 && theta > ls.theta_deg) return;
-    if (ln.other.seg >= 0 && theta > ln.theta_deg) return;
+    if (ls.other.seg >= 0 && !beats(theta, gap, ls)) return;
+    if (ln.other.seg >= 0 && !beats(theta, gap, ln)) return;
     unlink(s, e);
     unlink(n, f);
-    links_[idx(s, e)] = {{n, uint8_t(f)}, theta};
-    links_[idx(n, f)] = {{s, uint8_t(e)}, theta};
+    links_[idx(s, e)] = {{n, uint8_t(f)}, theta, gap, m.at_s};
+    links_[idx(n, f)] = {{s, uint8_t(e)}, theta, gap, m.at_n};
   }
 
   // Drops the link at end e of s, if any; its partner is divorced.
@@ -163,6 +254,7 @@ class Linker {
   std::vector<int32_t> divorced_;
   std::vector<uint32_t> edges_;  // scratch: candidate edges of one end
   double cell_ = 1.0;            // end grid cell side [output px] (no ID image)
+  double vertex_slack_px_ = 0.0;  // tol::kLinkVertexSlackPx in output px (0: no ID image)
   std::vector<std::pair<uint64_t, int32_t>> grid_;  // (cell key, segment), sorted
   std::vector<int32_t> cands_;   // scratch: candidate segments of one end (no ID image)
 };

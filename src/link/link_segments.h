@@ -20,6 +20,10 @@ namespace inkline {
 /// - linked when the two do not overlap (neither end projects strictly inside the other
 ///   segment, decided exactly), the ends are at most opt.max_gap_px apart, and θ is no
 ///   larger than the angle of the current link at either end, which it then replaces.
+/// Ties on θ go to the nearer end; two runs of one edge have θ = 0. Departure (ID image
+/// only): an end that stops at most tol::kLinkVertexSlackPx short of its edge's end may be
+/// met from there, and ends at one shared mesh vertex meet there (D = 0); the path then
+/// passes through that point (docs/pipeline.md, "Linking").
 /// Segments whose link was replaced ("divorced") get up to opt.second_chance_rounds more
 /// tries once every end was tried. Chains that close on themselves come out as closed
 /// paths. Segments of different scene meshes (g.edge_mesh) are never linked.

@@ -23,11 +23,11 @@ struct Expect {
 
 // The issue asks for >= 5x fewer paths and >= 5x fewer zig-zags than naive on all three;
 // measured (docs/pipeline.md): fandisk meets both, triceratops and armadillo do not (the
-// floors below are what they reach, so a regression fails). The coverage bound is loosened
+// floors below are what they reach: 3.36/3.6, 22.5/9, 4.23/4.2, so a regression fails). The coverage bound is loosened
 // likewise (see below).
 TEST(link_real_meshes, fewer_paths_fewer_zigzags_same_outline) {
-  for (const Expect& e : {Expect{"triceratops", 3.3, 2.2}, Expect{"fandisk", 15.0, 9.0},
-                          Expect{"armadillo", 4.0, 2.6}}) {
+  for (const Expect& e : {Expect{"triceratops", 3.35, 3.3}, Expect{"fandisk", 20.0, 9.0},
+                          Expect{"armadillo", 4.2, 4.2}}) {
     auto g = sample_geometry(e.mesh);
     if (!g) GTEST_SKIP() << "samples/meshes missing: run samples/fetch-meshes.sh";
     SCOPED_TRACE(e.mesh);
