@@ -19,8 +19,11 @@ endif()
 # -Wno-restrict: GCC 12 warns falsely inside std::string's operator+ (GCC bug 105329).
 add_compile_options(-Wall -Wextra $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 if(INKLINE_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+  # -fno-sanitize=vptr: CGAL's Arrangement_2 (used by the 2D Boolean operations) downcasts
+  # its base records in place, which the vptr check reports although it is by design.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
 endif()
 
 find_package(OpenMesh REQUIRED)
