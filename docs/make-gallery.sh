@@ -11,6 +11,7 @@ for preset in ink brush sketchy technical; do
   cat > "$tmp/$preset.xml" <<XML
 <inkline version="1">
   <mesh file="$root/samples/meshes/triceratops.off" fit="true"/>
+  <camera eye="1.6,0.8,1.6" target="0,0,0" up="0,1,0" fov="35"/>
   <style name="$preset" preset="$preset"/>
   <lines style="$preset"/>
   <output size="512x512"/>
