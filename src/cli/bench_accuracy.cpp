@@ -2,6 +2,7 @@
 // mesh and size, the ID-image pipeline at several id-scales against the exact mode: median
 // frame time and precision / recall / Hausdorff of the visible segments against exact.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "cli/diff_command.h"
+#include "cli/options.h"
 #include "core/errors.h"
 #include "core/temp_file.h"
 #include "export/accuracy_plot.h"
@@ -81,11 +83,19 @@ int bench_accuracy_command(int argc, char** argv) {
     } else if (a == "--meshes") meshes = split(value());
     else if (a == "--sizes") {
       sizes.clear();
-      for (auto& s : split(value())) sizes.push_back(std::max(1, std::atoi(s.c_str())));
+      for (auto& s : split(value())) {
+        const double v = parse_number(a, s);
+        if (v < 1 || v > 65536 || v != std::floor(v)) throw InputError("option '--sizes': whole numbers from 1 to 65536");
+        sizes.push_back(int(v));
+      }
     } else if (a == "--scales") {
       scales.clear();
-      for (auto& s : split(value())) scales.push_back(std::atof(s.c_str()));
-    } else if (a == "--reps") reps = std::max(1, std::atoi(value().c_str()));
+      for (auto& s : split(value())) {
+        const double v = parse_number(a, s);
+        if (!(v > 0 && v <= 64)) throw InputError("option '--scales': each greater than 0 and at most 64");
+        scales.push_back(v);
+      }
+    } else if (a == "--reps") reps = std::max(1, int(parse_number(a, value())));
     else if (a == "--out") out_path = value();
     else if (a == "--plot") plot_path = value();
     else throw InputError("unknown option '" + a + "' (see inkline bench-accuracy --help)");

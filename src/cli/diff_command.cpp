@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/options.h"
 #include "core/errors.h"
 #include "export/svg_diff.h"
 
@@ -23,15 +24,6 @@ and point counts.
 Exit codes: 0 the drawings match, 1 they do not, 2 unreadable input or bad options.
 )";
 
-namespace {
-double number(const std::string& opt, const std::string& text) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(v))
-    throw InputError("option '" + opt + "': '" + text + "' is not a finite number");
-  return v;
-}
-}  // namespace
 
 int diff_command(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
@@ -48,10 +40,10 @@ int diff_command(int argc, char** argv) {
       std::cout << kDiffHelp;
       return 0;
     } else if (a == "--tol") {
-      opt.tol_px = number(a, value());
+      opt.tol_px = parse_number(a, value());
       if (!(opt.tol_px > 0)) throw InputError("option '--tol': must be greater than 0");
     } else if (a == "--min") {
-      opt.min_score = number(a, value());
+      opt.min_score = parse_number(a, value());
       if (opt.min_score < 0 || opt.min_score > 1) throw InputError("option '--min': must be between 0 and 1");
     } else if (a == "--json") {
       json = true;

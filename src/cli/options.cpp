@@ -85,13 +85,6 @@ namespace {
   throw InputError("option '" + opt + "': " + what);
 }
 
-double parse_number(const std::string& opt, const std::string& text) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(v)) bad(opt, "'" + text + "' is not a finite number");
-  return v;
-}
-
 glm::dvec3 parse_vec3(const std::string& opt, const std::string& text) {
   std::stringstream in(text);
   std::string part;
@@ -102,6 +95,13 @@ glm::dvec3 parse_vec3(const std::string& opt, const std::string& text) {
 }
 
 }  // namespace
+
+double parse_number(const std::string& opt, const std::string& text) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(v)) bad(opt, "'" + text + "' is not a finite number");
+  return v;
+}
 
 CliCommand parse_command_line(int argc, char** argv) {
   CliCommand cmd;

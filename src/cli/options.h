@@ -38,6 +38,9 @@ struct CliCommand {
   RenderArgs render;
 };
 
+/// A whole string as a finite number; throws InputError("option 'OPT': …") otherwise.
+double parse_number(const std::string& opt, const std::string& text);
+
 /// Parses argv. Throws InputError("option '--fov': …") for unknown options or bad values.
 CliCommand parse_command_line(int argc, char** argv);
 
