@@ -95,18 +95,10 @@ DirectionImage DirectionRenderer::render(const Camera& cam) {
   GlContext& context = shared_gl_context();
   context.make_current();
   Impl& m = *impl_;
-  if (cam.width > context.max_size() || cam.height > context.max_size())
-    throw InputError("direction image of " + std::to_string(cam.width) + "x" +
-                     std::to_string(cam.height) + " px exceeds the OpenGL limit of " +
-                     std::to_string(context.max_size()) + " px a side");
+  gl::check_size("direction image", cam.width, cam.height);
   m.fbo.resize(cam.width, cam.height);
   m.fbo.bind();
-  glDisable(GL_DITHER);
-  glDisable(GL_BLEND);
-  glDisable(GL_MULTISAMPLE);
-  glDisable(GL_CULL_FACE);
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
+  gl::set_exact_state();
   glClearColor(0, 0, 0, 0);
   glClearDepth(1.0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);

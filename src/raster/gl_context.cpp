@@ -55,6 +55,23 @@ void check(const char* what) {
     throw InternalError(std::string("inkline: OpenGL error ") + std::to_string(err) + " in " + what);
 }
 
+void check_size(const char* what, int width, int height, const std::string& hint) {
+  const int limit = shared_gl_context().max_size();
+  if (width <= limit && height <= limit) return;
+  throw InputError(std::string(what) + " of " + std::to_string(width) + "x" +
+                   std::to_string(height) + " px exceeds the OpenGL limit of " +
+                   std::to_string(limit) + " px a side" + hint);
+}
+
+void set_exact_state() {
+  glDisable(GL_DITHER);
+  glDisable(GL_BLEND);
+  glDisable(GL_MULTISAMPLE);
+  glDisable(GL_CULL_FACE);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+}
+
 static GLuint compile(GLenum type, const char* src) {
   const GLuint s = glCreateShader(type);
   glShaderSource(s, 1, &src, nullptr);

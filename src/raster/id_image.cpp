@@ -111,21 +111,14 @@ IdImage IdRenderer::render(const Camera& cam, const MeshGeometry& g,
   img.scale_x = double(img.width) / cam.width;
   img.scale_y = double(img.height) / cam.height;
   img.n_faces = uint32_t(m.n_faces);
-  if (img.width > context.max_size() || img.height > context.max_size())
-    throw InputError("ID image of " + std::to_string(img.width) + "x" + std::to_string(img.height) +
-                     " px exceeds the OpenGL limit of " + std::to_string(context.max_size()) +
-                     " px a side: lower --id-scale or --size");
+  gl::check_size("ID image", img.width, img.height, ": lower --id-scale or --size");
   if (double(m.n_faces) + double(features.size()) + 1.0 > double(std::numeric_limits<uint32_t>::max()))
     throw InputError("scene has too many faces and edges for 32-bit IDs");
 
   m.fbo.resize(img.width, img.height);
   m.fbo.bind();
-  glDisable(GL_DITHER);
-  glDisable(GL_BLEND);
-  glDisable(GL_MULTISAMPLE);
-  glDisable(GL_CULL_FACE);
+  gl::set_exact_state();
   glDisable(GL_LINE_SMOOTH);
-  glEnable(GL_DEPTH_TEST);
   glClearColor(0, 0, 0, 0);
   glClearDepth(1.0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);

@@ -131,19 +131,12 @@ ToneImage ToneRenderer::render(const Camera& cam, glm::dvec3 light_dir) {
   GlContext& context = shared_gl_context();
   context.make_current();
   Impl& m = *impl_;
-  if (cam.width > context.max_size() || cam.height > context.max_size())
-    throw InputError("tone image of " + std::to_string(cam.width) + "x" + std::to_string(cam.height) +
-                     " px exceeds the OpenGL limit of " + std::to_string(context.max_size()) + " px a side");
+  gl::check_size("tone image", cam.width, cam.height);
   const double light_len = glm::length(light_dir);
   const glm::dvec3 l = light_len > 0.0 ? light_dir / light_len : glm::dvec3(0.0);
   const glm::dmat4 to_world = glm::translate(glm::dmat4(1.0), m.mesh->origin);
 
-  glDisable(GL_DITHER);
-  glDisable(GL_BLEND);
-  glDisable(GL_MULTISAMPLE);
-  glDisable(GL_CULL_FACE);
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
+  gl::set_exact_state();
 
   // Shadow map: orthographic view along the light enclosing the bounding sphere (model
   // coordinates are centred on it).
