@@ -5,6 +5,7 @@
 
 #include "core/tolerances.h"
 #include "geom/clip.h"
+#include "geom/pixel_walk.h"
 
 namespace inkline {
 
@@ -67,12 +68,14 @@ VisibleSegments visible_segments(const IdImage& img, const MeshGeometry& g, cons
       const glm::dvec2 p = a + d * s;
       bool seen = false;
       found.clear();
-      for (int j = -int(R); j <= int(R); ++j) {
-        const glm::dvec2 q = p + nrm * double(j);
-        const uint32_t id = img.at(int(std::floor(q.x)), int(std::floor(q.y)));
+      // Every pixel the probe crosses: a line at 45° is 1/sqrt(2) px thick across its
+      // direction, and one ending at a pixel corner shows a sliver, which point samples
+      // along the probe step over.
+      geom::walk_pixels(p - nrm * R, p + nrm * R, [&](int x, int y) {
+        const uint32_t id = img.at(x, y);
         if (id == own_id) seen = true;
         else if (img.is_feature(id)) found.push_back(features[img.feature_index(id)].edge);
-      }
+      });
       return seen;
     };
 

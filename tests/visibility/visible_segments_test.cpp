@@ -189,5 +189,7 @@ TEST(visible_segments, triceratops_known_counts) {
   if (!g) GTEST_SKIP() << "samples/meshes/triceratops.off missing: run samples/fetch-meshes.sh";
   const FrameResult r = render(*g, foundation_camera(*g));
   EXPECT_NEAR(r.stats.get_count("edges_in_L"), 418, 8);
-  EXPECT_NEAR(r.stats.get_count("segments"), 453, 10);
+  // 453 while the probes looked at one point per pixel of their length; walking every pixel
+  // they cross, fewer runs break where a line at 45° or a line's end slipped between points.
+  EXPECT_NEAR(r.stats.get_count("segments"), 421, 10);
 }
