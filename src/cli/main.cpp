@@ -78,6 +78,7 @@ FrameOptions frame_options(const Scene& scene, const RenderArgs& args) {
     opt.style.per_mesh.clear();
   }
   opt.style.clean_outlines = args.clean_outlines;
+  opt.color_paths = args.color_paths;
   if (args.visibility == "exact") opt.visibility_mode = VisibilityMode::Exact;
   opt.link = scene.link;  // the scene's <link>, then the command line over it
   if (args.linking) parse_link_mode(args.linking->c_str(), opt.link.mode);
@@ -85,6 +86,7 @@ FrameOptions frame_options(const Scene& scene, const RenderArgs& args) {
   if (args.link_gap_px) opt.link.max_gap_px = *args.link_gap_px;
   if (args.merge_angle_deg) opt.link.merge_angle_deg = *args.merge_angle_deg;
   if (args.smooth_px) opt.link.smooth_px = *args.smooth_px;
+  if (args.absorb_px) opt.link.absorb_px = *args.absorb_px;
   opt.hatch.enabled = args.hatch || scene.hatch.enabled;  // the scene's <hatch>, then the flags
   if (scene.hatch.density) opt.hatch.density = *scene.hatch.density;
   if (scene.hatch.min_length_px) opt.hatch.min_length_px = *scene.hatch.min_length_px;

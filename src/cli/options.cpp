@@ -60,6 +60,10 @@ Linking (docs/pipeline.md, "Overlap correction and linking"):
   --link-angle DEG    largest angle between linked segments, theta_max (default 45)
   --link-gap PX       largest gap between linked segment ends, D_max (default 2)
   --merge-angle DEG   segments closer to parallel than this are merged (default 1)
+  --absorb PX         segments lying wholly within PX of longer ones are dropped as
+                      parasites before linking (default 1; 0 keeps them)
+  --color-paths       draw each path in its own colour, to see how segments were linked
+                      (plain lines only; ignored with --style)
   --smooth PX         draw each path as cubic Beziers within PX of it (default 0: off)
 
 Hatching (docs/pipeline.md, "Hatching"):
@@ -168,6 +172,7 @@ CliCommand parse_command_line(int argc, char** argv) {
       if (std::find(names.begin(), names.end(), r.style) == names.end())
         bad(a, "unknown preset '" + r.style + "' (ink, brush, sketchy, technical)");
     } else if (a == "--clean-outlines") r.clean_outlines = true;
+    else if (a == "--color-paths") r.color_paths = true;
     else if (a == "--linking") {
       r.linking = value(a);
       if (*r.linking != "hybrid" && *r.linking != "naive") bad(a, "expected 'hybrid' or 'naive', got '" + *r.linking + "'");
@@ -175,10 +180,10 @@ CliCommand parse_command_line(int argc, char** argv) {
       const double v = parse_number(a, value(a));
       if (!(v > 0 && v <= 180)) bad(a, "must be greater than 0 and at most 180 degrees");
       (a == "--link-angle" ? r.link_angle_deg : r.merge_angle_deg) = v;
-    } else if (a == "--link-gap" || a == "--smooth") {
+    } else if (a == "--link-gap" || a == "--smooth" || a == "--absorb") {
       const double v = parse_number(a, value(a));
       if (v < 0 || v > 1000) bad(a, "must be between 0 and 1000 px");
-      (a == "--link-gap" ? r.link_gap_px : r.smooth_px) = v;
+      (a == "--link-gap" ? r.link_gap_px : a == "--smooth" ? r.smooth_px : r.absorb_px) = v;
     }
     else if (a == "--hatch") r.hatch = true;
     else if (a == "--light") {

@@ -22,10 +22,11 @@ struct RenderArgs {
   std::string visibility;            // --visibility id|exact; empty = id (the default)
   std::string style;                 // --style ink|brush|sketchy|technical; empty = the scene's
   bool clean_outlines = false;       // --clean-outlines: simple outline polygons (CGAL)
+  bool color_paths = false;          // --color-paths: each linked path in its own colour
   bool quiet = false;
   // Linking (docs/pipeline.md, "Overlap correction and linking"); unset = the scene's, or LinkOptions' defaults.
   std::optional<std::string> linking;  // --linking hybrid|naive
-  std::optional<double> link_angle_deg, link_gap_px, merge_angle_deg, smooth_px;
+  std::optional<double> link_angle_deg, link_gap_px, merge_angle_deg, smooth_px, absorb_px;
   // Hatching (docs/pipeline.md "Hatching"); unset = HatchOptions' defaults.
   bool hatch = false;                  // --hatch
   std::optional<double> hatch_density, hatch_min_length_px, hatch_tolerance, hatch_wiggle_px;

@@ -27,10 +27,21 @@ constexpr double kLineEndSlackPx = 1.0;  // [ID-image px]
 
 /// Linking: a segment whose visible run stops at most this short of its edge's end may be
 /// linked from that end (the ID image's lines drop pixels at their ends, the scan misses a
-/// few, a sub-pixel feature edge may show none). Measured on the sphere at id-scale 1: runs
-/// stopping 1.45–2.43 px short left the last gaps; 2.0 closed 3 of 6 views, 2.5 all 6
+/// few, a sub-pixel feature edge may show none). Measured on the sphere (6 views, id-scales
+/// 1, 2, 4) with the probes walking every pixel: 1.0 leaves a view open, 1.5 closes all
 /// (docs/pipeline.md, "Linking").
-constexpr double kLinkVertexSlackPx = 2.5;  // [ID-image px]
+constexpr double kLinkVertexSlackPx = 1.5;  // [ID-image px]
+
+/// Linking: ends that overlap (one projects inside the other segment) by at most this
+/// are linked through their midpoint; Figure 5 rejects any overlap. Measured (foundation
+/// camera): 0 left triceratops at 4.6x fewer paths than segments, 0.5 px 5.07x, 1 px 5.26x
+/// but two torus arcs then run side by side for 1.7 px.
+constexpr double kLinkOverlapPx = 0.5;  // [output px]
+
+/// Linking: the straight piece joining two linked ends is held to θmax (like the segments'
+/// angle) only when longer than this; a shorter one shows no turn at the pen widths drawn.
+/// Without it triceratops keeps 8 zig-zags (naive: 43), armadillo 11 (56); with it, 2 and 4.
+constexpr double kLinkBridgeFreePx = 1.0;  // [output px]
 
 /// Clip-space w below which a point counts as at or behind the eye (perspective).
 constexpr double kMinClipW = 1e-12;  // [clip units]

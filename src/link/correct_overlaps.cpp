@@ -22,18 +22,14 @@ bool nearly_parallel(glm::dvec2 u, glm::dvec2 v, double max_rad) {
   return std::atan2(std::fabs(cross), std::fabs(dot)) < max_rad;
 }
 
-// Moves endpoint `which` (0 = a, 1 = b) of s to p; depth and edge parameter are taken at
-// p's projection along the segment as it was.
-void move_end(Segment& s, int which, glm::dvec2 p) {
+glm::dvec2 end(const Segment& s, int which) { return which == 0 ? s.a : s.b; }
+
+double distance_to(glm::dvec2 p, const Segment& s) {
   const glm::dvec2 d = s.b - s.a;
   const double dd = glm::dot(d, d);
   const double u = dd > 0.0 ? std::clamp(glm::dot(p - s.a, d) / dd, 0.0, 1.0) : 0.0;
-  const double z = s.za + (s.zb - s.za) * u, t = s.ta + (s.tb - s.ta) * u;
-  if (which == 0) s.a = p, s.za = z, s.ta = t;
-  else s.b = p, s.zb = z, s.tb = t;
+  return glm::length(s.a + d * u - p);
 }
-
-glm::dvec2 end(const Segment& s, int which) { return which == 0 ? s.a : s.b; }
 
 }  // namespace
 
@@ -60,6 +56,8 @@ CorrectedSegments correct_overlaps(std::vector<Segment> segs, const LinkOptions&
   pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
 
   const double max_rad = opt.merge_angle_deg * kPi / 180.0;
+  // Within reach: a correction leaves every point of the segments within this of what stays.
+  const double reach = opt.absorb_px > 0.0 ? opt.absorb_px : INFINITY;
   for (int pass = 0; pass < kMaxPasses; ++pass) {
     bool changed = false;
     for (auto [i, j] : pairs) {
@@ -73,6 +71,7 @@ CorrectedSegments correct_overlaps(std::vector<Segment> segs, const LinkOptions&
 
       // Along a longer one: eliminated (Figure 4b).
       if (geom::projects_inside_closed(s.a, L.a, L.b) && geom::projects_inside_closed(s.b, L.a, L.b)) {
+        if (distance_to(s.a, L) > reach || distance_to(s.b, L) > reach) continue;  // a line beside L
         alive[si] = 0;
         ++out.eliminated;
         changed = true;
@@ -88,9 +87,10 @@ CorrectedSegments correct_overlaps(std::vector<Segment> segs, const LinkOptions&
       const int l_end = geom::projects_inside_closed(outside, L.a, L.b) ? -1
                         : (geom::dot_sign(L.a, outside, L.b) < 0 ? 0 : 1);
       if (l_end < 0) continue;  // cannot happen: `outside` projects beyond L
+      if (distance_to(end(s, s_end), L) > reach || distance_to(end(L, l_end), s) > reach) continue;
       const glm::dvec2 m = (end(s, s_end) + end(L, l_end)) * 0.5;
-      move_end(s, s_end, m);
-      move_end(L, l_end, m);
+      move_segment_end(s, s_end, m);
+      move_segment_end(L, l_end, m);
       ++out.merged;
       changed = true;
       for (uint32_t k : {si, li})

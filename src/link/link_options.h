@@ -21,6 +21,9 @@ struct LinkOptions {
   double max_gap_px = 2.0;  // [output px]
   /// §5.3 n: side of the square searched in the ID image around each segment end.
   int search_px = 3;  // [ID-image px], odd
+  /// Parasites (absorb_parasites): a segment lying wholly within this distance of longer
+  /// ones is eliminated before linking; 0 keeps them all.
+  double absorb_px = 1.0;  // [output px]
   /// Rounds of the divorced segments' "second chance" (§5.3) before giving up.
   int second_chance_rounds = 4;  // [1]
   /// When > 0, each path is drawn as cubic Béziers that stay within this distance of its

@@ -13,11 +13,17 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
+// Angle between directions u and v [degrees], 0 to 180.
+double angle_deg(glm::dvec2 u, glm::dvec2 v) {
+  return std::atan2(std::fabs(u.x * v.y - u.y * v.x), glm::dot(u, v)) * 180.0 / kPi;
+}
+
 struct Link {
   SegmentEnd other;
   double theta_deg = 0.0;  // angle of this link
   double gap_px = 0.0;     // distance between the linked endpoints [output px]
   LinkVia via;             // point the path passes through next to this end, if any
+  bool at_midpoint = false;  // overlapping ends: both move to their midpoint
 };
 
 class Linker {
@@ -28,8 +34,8 @@ class Linker {
     by_edge_.reserve(segs.size());
     for (size_t i = 0; i < segs.size(); ++i) by_edge_.emplace_back(segs[i].edge, int32_t(i));
     std::sort(by_edge_.begin(), by_edge_.end());
-    if (!img_) build_end_grid();
     vertex_slack_px_ = img_ ? tol::kLinkVertexSlackPx / std::min(img_->scale_x, img_->scale_y) : 0.0;
+    if (!img_) build_end_grid();
   }
 
   std::vector<Path> run() {
@@ -48,7 +54,22 @@ class Linker {
     std::vector<SegmentEnd> ends(links_.size());
     std::vector<LinkVia> via(links_.size());
     for (size_t i = 0; i < links_.size(); ++i) ends[i] = links_[i].other, via[i] = links_[i].via;
-    return assemble_paths(segs_, ends, g_.edge_mesh, via);
+    // The segments as assembled: overlapping linked ends moved to their midpoint (the
+    // neighbour lists are not needed any more and are not copied).
+    std::vector<Segment> met(segs_.size());
+    for (size_t i = 0; i < segs_.size(); ++i) {
+      const Segment& S = segs_[i];
+      Segment& M = met[i];
+      M.a = S.a, M.b = S.b, M.za = S.za, M.zb = S.zb, M.ta = S.ta, M.tb = S.tb;
+      M.edge = S.edge, M.kind = S.kind;
+    }
+    for (size_t i = 0; i < links_.size(); ++i) {
+      const Link& l = links_[i];
+      if (l.other.seg < 0 || !l.at_midpoint) continue;
+      const glm::dvec2 mid = (end(int32_t(i / 2), int(i % 2)) + end(l.other.seg, l.other.end)) * 0.5;
+      move_segment_end(met[i / 2], int(i % 2), mid);
+    }
+    return assemble_paths(met, ends, g_.edge_mesh, via);
   }
 
  private:
@@ -203,6 +224,20 @@ class Linker {
     return theta < cur.theta_deg || (theta == cur.theta_deg && gap < cur.gap_px);
   }
 
+  // How far the ends p (of S, left in direction u) and q (of N, entered in direction v)
+  // overlap [output px]: 0 when neither projects strictly inside the other segment (exact
+  // predicate), else the larger distance by which one lies behind the other along it;
+  // infinite for a zero-length direction.
+  static double overlap_px(glm::dvec2 p, const Segment& S, glm::dvec2 u, glm::dvec2 q,
+                           const Segment& N, glm::dvec2 v) {
+    const bool q_inside = geom::projects_strictly_inside(q, S.a, S.b);
+    const bool p_inside = geom::projects_strictly_inside(p, N.a, N.b);
+    if (!q_inside && !p_inside) return 0.0;
+    const double lu = glm::length(u), lv = glm::length(v);
+    if (!(lu > 0.0) || !(lv > 0.0)) return INFINITY;
+    return std::max(q_inside ? glm::dot(p - q, u) / lu : 0.0, p_inside ? glm::dot(p - q, v) / lv : 0.0);
+  }
+
   // Figure 5, for end e of s and end f of n.
   void check_match(int32_t s, int e, int32_t n, int f) {
     if (links_[idx(s, 0)].other.seg == n || links_[idx(s, 1)].other.seg == n) return;
@@ -215,24 +250,37 @@ class Linker {
     // Two visible runs of one edge lie on its one image-space line: their angle is 0 by
     // construction (computing it from the rounded endpoints gives noise of ~1e-6°, which
     // would decide between equally aligned candidates at random).
-    const double theta = S.edge == N.edge && glm::dot(u, v) > 0.0
-                             ? 0.0
-                             : std::atan2(std::fabs(u.x * v.y - u.y * v.x), glm::dot(u, v)) * 180.0 / kPi;
+    const double theta = S.edge == N.edge && glm::dot(u, v) > 0.0 ? 0.0 : angle_deg(u, v);
     if (theta >= opt_.max_angle_deg) return;
     const glm::dvec2 p = end(s, e), q = end(n, f);
-    if (geom::projects_strictly_inside(q, S.a, S.b) || geom::projects_strictly_inside(p, N.a, N.b))
-      return;  // the endpoints overlap
-    const Meeting m = meeting(s, e, n, f);
+    // Departure (docs/pipeline.md, "Linking"): ends overlapping by at most
+    // tol::kLinkOverlapPx along the other segment are linked through their midpoint, which
+    // replaces both (Figure 4a's merge, for pairs that are not nearly parallel); a larger
+    // overlap is rejected, as Figure 5 rejects any.
+    const double overlap = overlap_px(p, S, u, q, N, v);
+    if (overlap > tol::kLinkOverlapPx) return;
+    const bool at_midpoint = overlap > 0.0;
+    const Meeting m = at_midpoint ? Meeting{glm::length(q - p), {}, {}} : meeting(s, e, n, f);
     const double gap = m.gap;
     if (gap > opt_.max_gap_px) return;
+    // Departure (docs/pipeline.md, "Linking"): the piece joining the two ends is part of the
+    // path too; when it is long enough to show, it must turn less than θmax out of s and
+    // into n, as the segments must from each other (else two parallel runs side by side
+    // link into a staircase).
+    if (!at_midpoint) {
+      const glm::dvec2 from = m.at_s.has_via ? m.at_s.point : p, to = m.at_n.has_via ? m.at_n.point : q;
+      if (glm::length(to - from) > tol::kLinkBridgeFreePx &&
+          (angle_deg(u, to - from) >= opt_.max_angle_deg || angle_deg(to - from, v) >= opt_.max_angle_deg))
+        return;
+    }
     const Link& ls = links_[idx(s, e)];
     const Link& ln = links_[idx(n, f)];
     if (ls.other.seg >= 0 && !beats(theta, gap, ls)) return;
     if (ln.other.seg >= 0 && !beats(theta, gap, ln)) return;
     unlink(s, e);
     unlink(n, f);
-    links_[idx(s, e)] = {{n, uint8_t(f)}, theta, gap, m.at_s};
-    links_[idx(n, f)] = {{s, uint8_t(e)}, theta, gap, m.at_n};
+    links_[idx(s, e)] = {{n, uint8_t(f)}, theta, gap, m.at_s, at_midpoint};
+    links_[idx(n, f)] = {{s, uint8_t(e)}, theta, gap, m.at_n, at_midpoint};
   }
 
   // Drops the link at end e of s, if any; its partner is divorced.

@@ -16,7 +16,9 @@ namespace inkline {
 struct LinkedPaths {
   std::vector<Path> paths;
   size_t merged = 0;      // CorrectedSegments::merged (0 in naive mode)
-  size_t eliminated = 0;  // CorrectedSegments::eliminated (0 in naive mode)
+  size_t eliminated = 0;  // CorrectedSegments::eliminated + absorbed (0 in naive mode)
+  size_t absorbed = 0;    // AbsorbedSegments::absorbed (0 in naive mode)
+  size_t absorbed_paths = 0;  // paths removed by absorb_parasite_paths (0 in naive mode)
 };
 
 /// Hybrid mode: correct_overlaps, then link_segments (img may be null: see there).
@@ -24,6 +26,10 @@ struct LinkedPaths {
 LinkedPaths make_paths(const std::vector<Segment>& segments, const MeshGeometry& g,
                        const IdImage* img, const std::vector<FeatureEdge>& features,
                        const LinkOptions& opt = {});
+
+/// A colour for path i, for inspecting the linking (--color-paths): hues a golden angle
+/// apart, so neighbouring indices differ, at full opacity and a value readable on white.
+Rgba path_colour(size_t i);
 
 /// One plain stroke per path (closed paths closed) of pen width width_px; with
 /// smooth_px > 0, cubic Béziers within smooth_px of the path's polyline (fit_beziers).

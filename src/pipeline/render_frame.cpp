@@ -39,6 +39,8 @@ void add_counts(FrameStats& st, const MeshGeometry& g, const DetectedEdges& dete
   const PathStats ps = path_stats(linked.paths);
   st.add_count("segments_merged", double(linked.merged));
   st.add_count("segments_eliminated", double(linked.eliminated));
+  st.add_count("segments_absorbed", double(linked.absorbed));
+  st.add_count("paths_absorbed", double(linked.absorbed_paths));
   st.add_count("paths", double(ps.paths));
   st.add_count("closed_paths", double(ps.closed_paths));
   st.add_count("zigzags", double(ps.zigzags));
@@ -77,6 +79,8 @@ FrameResult render_frame(const MeshGeometry& g, IdRenderer& ids, const Camera& c
     st.add_ms("stylize", t.ms());
   } else {
     lines.strokes = path_strokes(linked.paths, opt.line_width_px, opt.link.smooth_px);
+    if (opt.color_paths)
+      for (size_t i = 0; i < lines.strokes.size(); ++i) lines.strokes[i].color = path_colour(i);
     st.add_ms("smooth", t.ms());
   }
   out.frame.layers.push_back(std::move(lines));

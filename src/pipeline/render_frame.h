@@ -25,6 +25,7 @@ struct FrameOptions {
   VisibilityOptions visibility;
   double id_scale = 1.0;       // ID-image resolution / output resolution
   double line_width_px = 1.5;  // pen width of the plain line strokes [output px]
+  bool color_paths = false;    // plain line strokes: each path in its own colour (path_colour)
   /// IdImage (the paper's method) or Exact (object-space reference, no ID image drawn).
   VisibilityMode visibility_mode = VisibilityMode::IdImage;
   ExactVisibilityOptions exact;

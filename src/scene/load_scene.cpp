@@ -436,7 +436,7 @@ void read_lines(ElementReader& r, Scene& scene) {
   no_children(r);
 }
 
-/// <link mode="hybrid" angle="45" gap="2" merge-angle="1" smooth="0"/> (docs/pipeline.md)
+/// <link mode="hybrid" angle="45" gap="2" merge-angle="1" absorb="1" smooth="0"/> (docs/pipeline.md)
 void read_link(ElementReader& r, Scene& scene) {
   LinkOptions& l = scene.link;
   if (const std::optional<std::string> mode = r.take("mode"))
@@ -446,10 +446,12 @@ void read_link(ElementReader& r, Scene& scene) {
   l.max_gap_px = r.number("gap", l.max_gap_px);
   l.merge_angle_deg = r.number("merge-angle", l.merge_angle_deg);
   l.smooth_px = r.number("smooth", l.smooth_px);
+  l.absorb_px = r.number("absorb", l.absorb_px);
   check_range(r, "angle", l.max_angle_deg, 0.0, 180.0, false, " degrees");
   check_range(r, "merge-angle", l.merge_angle_deg, 0.0, 180.0, false, " degrees");
   check_range(r, "gap", l.max_gap_px, 0.0, 1000.0, false, " px");
   check_range(r, "smooth", l.smooth_px, 0.0, 1000.0, false, " px");
+  check_range(r, "absorb", l.absorb_px, 0.0, 1000.0, false, " px");
   no_children(r);
 }
 

@@ -1,7 +1,6 @@
 // Hatching of the triceratops at 640×480 (pen-and-ink paper Fig. 7a: 2176 strokes, 11.3 s on a
 // 1 GHz PC), whole and by part, and against the density parameter:
-//   build/release/tests/inkline_bench --benchmark_filter='hatch' --benchmark_repetitions=5 \
-//     --benchmark_report_aggregates_only=true
+//   build/release/tests/inkline_bench --benchmark_filter='hatch' --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 // Counters: strokes, tone_error (0–255, compare_tone: strokes as drawn vs tone, both blurred).
 // "place" = placement + final strokes + tone_error. One core: prefix `taskset -c 0`.
 #include <benchmark/benchmark.h>

@@ -1,7 +1,7 @@
-// Linking stage timings (overlap correction + CHECK-MATCH linking, and the naive chaining)
+// Linking stage timings (overlap correction, parasites, CHECK-MATCH linking, parasite paths;
+// all of them as "hybrid"; and the naive chaining)
 // on real meshes at the foundation camera (fit, eye 2.5,-2.5,1.8, fov 35, 512²):
-//   build/release/tests/inkline_bench --benchmark_filter='^link/' \
-//       --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+//   build/release/tests/inkline_bench --benchmark_filter='^link/' --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 // Registered from a static initializer (frame_bench.cpp owns main()).
 #include <benchmark/benchmark.h>
 
@@ -10,6 +10,7 @@
 #include <memory>
 #include <string>
 
+#include "link/absorb_parasites.h"
 #include "link/correct_overlaps.h"
 #include "link/link_naive.h"
 #include "link/link_segments.h"
@@ -59,15 +60,23 @@ void link_stage(benchmark::State& state, const std::string& name, const std::str
   }
   const MeshGeometry& g = in->scene.geometry;
   LinkOptions opt;
+  // The inputs of each step, as make_paths hands them on.
   const std::vector<Segment> corrected = correct_overlaps(in->segments, opt).segments;
+  const std::vector<Segment> kept = absorb_parasites(corrected, g.edge_mesh, opt.absorb_px).segments;
+  const std::vector<Path> linked = link_segments(kept, g, &in->img, in->detected.features, opt);
   for (auto _ : state) {
     if (what == "correct") {
       benchmark::DoNotOptimize(correct_overlaps(in->segments, opt));
+    } else if (what == "absorb") {
+      benchmark::DoNotOptimize(absorb_parasites(corrected, g.edge_mesh, opt.absorb_px));
     } else if (what == "check_match") {
-      benchmark::DoNotOptimize(link_segments(corrected, g, &in->img, in->detected.features, opt));
+      benchmark::DoNotOptimize(link_segments(kept, g, &in->img, in->detected.features, opt));
+    } else if (what == "absorb_paths") {
+      std::vector<Path> paths = linked;
+      benchmark::DoNotOptimize(absorb_parasite_paths(paths, opt.absorb_px));
     } else if (what == "naive") {
       benchmark::DoNotOptimize(link_naive(in->segments, g));
-    } else {  // what render_frame times as ms.link: correction + linking
+    } else {  // what render_frame times as ms.link: all of the above
       benchmark::DoNotOptimize(make_paths(in->segments, g, &in->img, in->detected.features, opt));
     }
   }
@@ -76,7 +85,7 @@ void link_stage(benchmark::State& state, const std::string& name, const std::str
 
 const bool registered = [] {
   for (const char* mesh : {"triceratops", "fandisk", "armadillo"})
-    for (const char* what : {"correct", "check_match", "hybrid", "naive"})
+    for (const char* what : {"correct", "absorb", "check_match", "absorb_paths", "hybrid", "naive"})
       benchmark::RegisterBenchmark((std::string("link/") + mesh + "/" + what).c_str(),
                                    [=](benchmark::State& s) { link_stage(s, mesh, what); })
           ->Unit(benchmark::kMillisecond);

@@ -1,6 +1,5 @@
 // Cost of the stylize stage (hybrid §6) against the whole frame, triceratops at 512²:
-//   build/release/tests/inkline_bench --benchmark_filter='^stylize/' --benchmark_repetitions=5 \
-//     --benchmark_report_aggregates_only=true
+//   build/release/tests/inkline_bench --benchmark_filter='^stylize/' --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 // stylize/triceratops/PRESET: stylize_paths() (+ the per-mesh cues) on the frame's linked
 // paths; stylize/triceratops/frame/PRESET: the whole render_frame() with that style
 // (frame/plain: no style). "+clean" adds --clean-outlines.

@@ -179,3 +179,35 @@ TEST(cli, scene_errors_name_the_line) {
   EXPECT_NE(r.output.find("s.xml:3"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("fov"), std::string::npos) << r.output;
 }
+
+// --color-paths: one stroke colour per linked path (here all distinct over the first
+// paths), the same file twice; --absorb 0 keeps the parasites, so more paths; a negative
+// --absorb is refused.
+TEST(cli, color_paths_and_absorb) {
+  if (!fs::exists(kTriceratops)) GTEST_SKIP() << "run samples/fetch-meshes.sh";
+  const std::string dir = inkline::test::fresh_dir("cli-color-paths");
+  const std::string mesh = "render '" + kTriceratops + "' --fit --eye 2.5,-2.5,1.8 ";
+  ASSERT_EQ(run(mesh + "--color-paths -o a.svg -o b.svg", dir).code, 0);
+  EXPECT_EQ(slurp(dir + "/a.svg"), slurp(dir + "/b.svg"));
+  auto strokes = [&](const std::string& file) {
+    pugi::xml_document doc;
+    EXPECT_TRUE(doc.load_file((dir + "/" + file).c_str()));
+    std::vector<std::string> colours;
+    for (const pugi::xpath_node& n : doc.select_nodes("//path")) {
+      const std::string style = n.node().attribute("style").value();
+      const size_t at = style.find("stroke:rgb(");
+      if (at != std::string::npos) colours.push_back(style.substr(at, style.find(')', at) - at));
+    }
+    return colours;
+  };
+  const std::vector<std::string> coloured = strokes("a.svg");
+  ASSERT_GE(coloured.size(), 20u);
+  for (size_t i = 1; i < 20; ++i) EXPECT_NE(coloured[i], coloured[i - 1]) << i;
+  ASSERT_EQ(run(mesh + "-o plain.svg", dir).code, 0);
+  ASSERT_EQ(run(mesh + "--absorb 0 -o kept.svg", dir).code, 0);
+  EXPECT_EQ(strokes("plain.svg").size(), coloured.size());
+  EXPECT_GT(strokes("kept.svg").size(), coloured.size());
+  const CliRun bad = run(mesh + "--absorb -1 -o x.svg", dir);
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.output.find("--absorb"), std::string::npos) << bad.output;
+}

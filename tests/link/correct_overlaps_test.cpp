@@ -103,7 +103,9 @@ TEST(correct_overlaps, random_nearly_collinear_sets) {
       for (int j = 0; j < n; ++j)
         if (uint32_t(j) != s.edge) s.neighbours.push_back(uint32_t(j));
     const double before = covered_x(segs);
-    const CorrectedSegments out = correct_overlaps(segs);
+    LinkOptions paper;  // the paper's rule: no bound on how far apart the pair may lie
+    paper.absorb_px = 0.0;
+    const CorrectedSegments out = correct_overlaps(segs, paper);
     merged += out.merged;
     eliminated += out.eliminated;
     EXPECT_EQ(out.segments.size() + out.eliminated, segs.size());
@@ -115,4 +117,25 @@ TEST(correct_overlaps, random_nearly_collinear_sets) {
   }
   EXPECT_GT(merged, 100u);  // both rules were exercised
   EXPECT_GT(eliminated, 100u);
+}
+
+// Within reach (LinkOptions::absorb_px, default 1 px): a correction moves no drawn point
+// farther than that, so a nearly parallel segment 1.5 px beside a longer one stays, 0.5 px
+// beside it is eliminated; with absorb_px 0 (the paper as written) both go.
+TEST(correct_overlaps, corrections_stay_within_reach) {
+  for (double offset : {0.5, 1.5}) {
+    SCOPED_TRACE(offset);
+    Segment L = seg({0, 0}, {20, 0}, 0), s = seg({5, offset}, {12, offset}, 1);
+    L.neighbours = {1};
+    s.neighbours = {0};
+    EXPECT_EQ(correct_overlaps({L, s}).segments.size(), offset < 1.0 ? 1u : 2u);
+    LinkOptions paper;
+    paper.absorb_px = 0.0;
+    EXPECT_EQ(correct_overlaps({L, s}, paper).segments.size(), 1u);
+    // Overlapping at their ends: merged only within reach.
+    Segment t = seg({15, offset}, {30, offset}, 1);
+    t.neighbours = {0};
+    const CorrectedSegments m = correct_overlaps({L, t});
+    EXPECT_EQ(m.merged, offset < 1.0 ? 1u : 0u);
+  }
 }

@@ -44,6 +44,15 @@ std::vector<Piece> all_pieces(const std::vector<Segment>& segs) {
 
 }  // namespace
 
+Segment segment(glm::dvec2 a, glm::dvec2 b, uint32_t edge) {
+  Segment s;
+  s.a = a;
+  s.b = b;
+  s.edge = edge;
+  s.kind = EdgeKind::Silhouette;
+  return s;
+}
+
 std::vector<Piece> pieces(const Path& p) {
   std::vector<Piece> out;
   for (size_t i = 1; i < p.points.size(); ++i) out.emplace_back(p.points[i - 1], p.points[i]);

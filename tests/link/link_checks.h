@@ -8,6 +8,9 @@
 
 namespace inkline::test {
 
+/// A silhouette segment a -> b of the given edge (edge parameters 0 -> 1, no neighbours).
+Segment segment(glm::dvec2 a, glm::dvec2 b, uint32_t edge);
+
 /// The pieces of a path as point pairs (the closing piece included when closed).
 std::vector<std::pair<glm::dvec2, glm::dvec2>> pieces(const Path& p);
 

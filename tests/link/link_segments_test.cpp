@@ -16,14 +16,7 @@ using namespace inkline::test;
 
 namespace {
 
-Segment seg(glm::dvec2 a, glm::dvec2 b, uint32_t edge) {
-  Segment s;
-  s.a = a;
-  s.b = b;
-  s.edge = edge;
-  s.kind = EdgeKind::Silhouette;
-  return s;
-}
+Segment seg(glm::dvec2 a, glm::dvec2 b, uint32_t edge) { return segment(a, b, edge); }
 
 // Geometry with n edges in mesh 0 (link_segments reads only edge_mesh).
 MeshGeometry edges_only(size_t n) {
@@ -50,7 +43,8 @@ TEST(link_segments, square_of_segments_is_one_closed_path) {
   EXPECT_EQ(link_segments(segs, edges_only(4), nullptr, {}).size(), 4u);
 }
 
-// CHECK-MATCH: gap above Dmax, angle at θmax, and overlapping ends are rejected.
+// CHECK-MATCH: gap above Dmax, angle at θmax, and ends overlapping by more than
+// tol::kLinkOverlapPx are rejected; ends overlapping by less meet at their midpoint.
 TEST(link_segments, check_match_rejections) {
   const MeshGeometry g = edges_only(2);
   EXPECT_EQ(link_segments({seg({0, 0}, {10, 0}, 0), seg({11.9, 0}, {20, 0}, 1)}, g, nullptr, {}).size(), 1u);
@@ -59,8 +53,15 @@ TEST(link_segments, check_match_rejections) {
   const double r45 = 45.01 * M_PI / 180.0, r44 = 44.0 * M_PI / 180.0;
   EXPECT_EQ(link_segments({seg({0, 0}, {10, 0}, 0), seg({10, 0}, {10 + 10 * std::cos(r45), 10 * std::sin(r45)}, 1)}, g, nullptr, {}).size(), 2u);
   EXPECT_EQ(link_segments({seg({0, 0}, {10, 0}, 0), seg({10, 0}, {10 + 10 * std::cos(r44), 10 * std::sin(r44)}, 1)}, g, nullptr, {}).size(), 1u);
-  // n starts 0.5 px behind s's end: the ends overlap.
-  EXPECT_EQ(link_segments({seg({0, 0}, {10, 0}, 0), seg({9.5, 0.5}, {20, 1}, 1)}, g, nullptr, {}).size(), 2u);
+  // n starts 0.7 px behind s's end: the ends overlap too much.
+  EXPECT_EQ(link_segments({seg({0, 0}, {10, 0}, 0), seg({9.3, 0.5}, {20, 1}, 1)}, g, nullptr, {}).size(), 2u);
+  // 0.4 px behind: linked, both ends moved to their midpoint (9.8, 0.25), no step back.
+  const auto met = link_segments({seg({0, 0}, {10, 0}, 0), seg({9.6, 0.5}, {20, 1}, 1)}, g, nullptr, {});
+  ASSERT_EQ(met.size(), 1u);
+  ASSERT_EQ(met[0].points.size(), 3u);
+  EXPECT_NEAR(met[0].points[1].x, 9.8, 1e-12);
+  EXPECT_NEAR(met[0].points[1].y, 0.25, 1e-12);
+  EXPECT_EQ(count_zigzags(met[0]), 0u);
 }
 
 // A better-aligned candidate replaces a link; the divorced segment links elsewhere on its
@@ -92,8 +93,8 @@ TEST(link_segments, runs_of_one_edge_link_in_order) {
 }
 
 // Departure from Figure 5 (docs/pipeline.md, "Linking"): two segments whose edges share a
-// mesh vertex, each stopping short of it (here 2.2 px and 0 px, gap 2.2 px > Dmax), meet
-// at the vertex when the shortfall is within tol::kLinkVertexSlackPx ID px; the path goes
+// mesh vertex, each stopping short of it (here 1.2 px each, gap 2.36 px > Dmax), meet at the
+// vertex when the shortfalls are within tol::kLinkVertexSlackPx ID px; the path goes
 // through the vertex. With a shortfall beyond the slack they stay apart.
 TEST(link_segments, ends_short_of_a_shared_vertex_meet_there) {
   MeshGeometry g;
@@ -107,27 +108,42 @@ TEST(link_segments, ends_short_of_a_shared_vertex_meet_there) {
     for (int x = 0; x < 64; ++x) img.ids[size_t(y * 64 + x)] = 2 + uint32_t((x + y) % 3);  // features 0, 1, 2
   const std::vector<FeatureEdge> features = {{0, EdgeKind::Silhouette}, {1, EdgeKind::Silhouette},
                                              {2, EdgeKind::Silhouette}};
-  // Edge 0 runs (10,30) -> (30,30) (vertex 1 at x = 30); visible up to x = 27.8 (t = 0.89).
-  Segment s = seg({10, 30}, {27.8, 30}, 0);
-  s.ta = 0.0, s.tb = 0.89;
-  // Edge 1 leaves vertex 1 at 20° and is visible from it.
-  const double r = 20.0 * M_PI / 180.0;
-  Segment n = seg({30, 30}, {30 + 10 * std::cos(r), 30 + 10 * std::sin(r)}, 1);
-  n.ta = 0.0, n.tb = 1.0;
+  // Edge 0 runs (10,30) -> (30,30) (vertex 1 at x = 30); visible up to x = 28.8 (t = 0.94).
+  Segment s = seg({10, 30}, {28.8, 30}, 0);
+  s.ta = 0.0, s.tb = 0.94;
+  // Edge 1 leaves vertex 1 at 20°, 10 px long, and is visible from 1.2 px on (t = 0.12).
+  const glm::dvec2 dir(std::cos(20.0 * M_PI / 180.0), std::sin(20.0 * M_PI / 180.0));
+  Segment n = seg(glm::dvec2(30, 30) + 1.2 * dir, glm::dvec2(30, 30) + 10.0 * dir, 1);
+  n.ta = 0.12, n.tb = 1.0;
+  ASSERT_GT(glm::length(n.a - s.b), 2.0);
   auto paths = link_segments({s, n}, g, &img, features);
   ASSERT_EQ(paths.size(), 1u);
-  ASSERT_EQ(paths[0].points.size(), 4u);
+  ASSERT_EQ(paths[0].points.size(), 5u);
   EXPECT_NEAR(paths[0].points[2].x, 30.0, 1e-9);  // through the vertex, then on along n
   EXPECT_NEAR(paths[0].points[2].y, 30.0, 1e-9);
   EXPECT_EQ(count_zigzags(paths[0]), 0u);
-  // Without the shared vertex (edge 2 elsewhere in the mesh): the 2.2 px gap stays open.
-  n.edge = 2;
-  n.ta = 0.3;  // and its own edge end 3 px behind: beyond the slack
+  // Edge 2 (elsewhere in the mesh) starting 2.5 px from s's edge end, its own end 3 px
+  // behind it: s may reach its end, but the gap from there is beyond Dmax.
+  Segment far = seg(glm::dvec2(30, 30) + 2.5 * dir, glm::dvec2(30, 30) + 10.0 * dir, 2);
+  far.ta = 0.3;
+  EXPECT_EQ(link_segments({s, far}, g, &img, features).size(), 2u);
+  // A shortfall beyond the slack (edge 0 visible only to x = 27.9, t = 0.895): no link.
+  n.edge = 1, n.ta = 0.12;
+  s.b = {27.9, 30}, s.tb = 0.895;
   EXPECT_EQ(link_segments({s, n}, g, &img, features).size(), 2u);
-  // A shortfall beyond the slack (edge 0 visible only to x = 27.0, t = 0.85): no link.
-  n.edge = 1, n.ta = 0.0;
-  s.b = {27.0, 30}, s.tb = 0.85;
-  EXPECT_EQ(link_segments({s, n}, g, &img, features).size(), 2u);
+}
+
+// Departure (docs/pipeline.md, "Linking"): the piece joining two ends is held to θmax when
+// longer than tol::kLinkBridgeFreePx. Two parallel runs 1.5 px apart side by side, end to
+// end 1.8 px apart, would link into a staircase: they do not; 0.6 px apart they do.
+TEST(link_segments, joining_piece_turns_less_than_theta_max) {
+  const MeshGeometry g = edges_only(2);
+  for (double offset : {0.6, 1.5}) {
+    SCOPED_TRACE(offset);
+    const double along = std::sqrt(1.8 * 1.8 - offset * offset);
+    const std::vector<Segment> segs = {seg({0, 0}, {10, 0}, 0), seg({10 + along, offset}, {20, offset}, 1)};
+    EXPECT_EQ(link_segments(segs, g, nullptr, {}).size(), offset < 1.0 ? 1u : 2u);
+  }
 }
 
 const std::vector<glm::dvec3> kSphereViews = {{0, -3, 0},     {2, -1.5, 1.2}, {0.3, 0.2, 2.5},
@@ -150,9 +166,8 @@ double distance_to_sphere_outline(const std::vector<Path>& paths, const Camera& 
 
 // A sphere's outline at several views and ID-image scales: one closed path (the issue's
 // check), no zig-zag, on the analytic outline within 1 px, covering the visible segments
-// within 1 px. The reverse bound is 1.5 px: at id-scale 1 the visible segments miss up to
-// 2.4 px of drawn outline next to some vertices, which the path bridges along the edges
-// (measured up to 1.38 px from the segments there, yet within 1 px of the true outline).
+// within 1 px and the reverse (measured: at most 0.97 px, at id-scale 1, where the path
+// follows an edge through a vertex its visible run stops short of).
 TEST(link_segments, sphere_outline_is_one_closed_path) {
   const MeshGeometry g = geometry_of({{make_uv_sphere(0.5, 128, 64)}});
   for (double scale : kIdScales)
@@ -168,14 +183,14 @@ TEST(link_segments, sphere_outline_is_one_closed_path) {
       EXPECT_EQ(r.stats.get_count("zigzags"), 0.0);
       EXPECT_LE(distance_to_sphere_outline(r.paths, cam, 0.5), 1.0);
       EXPECT_LE(max_distance(r.segments, r.paths), 1.0);
-      EXPECT_LE(max_distance(r.paths, r.segments), 1.5);
+      EXPECT_LE(max_distance(r.paths, r.segments), 1.0);
     }
 }
 
 // Outer loop of a torus seen at 30° above its plane (the longest path) is closed, at each
 // ID-image scale; with it come the visible inner arcs, and no two paths overlap (exactly
 // collinearly, or nearly parallel within 1 px) over more than 1 px. Measured paths
-// (id-scale 1, 2, 4): 11, 7, 13.
+// (id-scale 1, 2, 4): 3, 7, 3 (before parasites were absorbed: 11, 7, 13).
 TEST(link_segments, torus_at_30_degrees_outer_loop_closed_no_duplicates) {
   const MeshGeometry g = geometry_of({{make_torus(0.35, 0.15, 128, 48)}});
   const double d = 3.0, el = 30.0 * M_PI / 180.0;
@@ -185,7 +200,7 @@ TEST(link_segments, torus_at_30_degrees_outer_loop_closed_no_duplicates) {
     opt.id_scale = scale;
     const FrameResult r = render(g, look_at(g, {0, -d * std::cos(el), d * std::sin(el)}), opt);
     ASSERT_GE(r.paths.size(), 2u);
-    EXPECT_LE(r.paths.size(), 13u);
+    EXPECT_LE(r.paths.size(), 7u);
     size_t outer = 0, closed = 0;
     for (size_t i = 0; i < r.paths.size(); ++i) {
       closed += r.paths[i].closed;
@@ -195,9 +210,9 @@ TEST(link_segments, torus_at_30_degrees_outer_loop_closed_no_duplicates) {
     EXPECT_EQ(closed, 1u);  // the inner outline is partly hidden: open arcs
     EXPECT_GE(path_length(r.paths[outer]), 0.5 * r.stats.get_count("path_length_px.max"));
     EXPECT_EQ(longest_overlap(r.paths, /*exact=*/true), 0.0);
-    // Nearly parallel within 1 px (the stricter, inexact check): measured 1.014 px at
-    // id-scale 4 (two inner arcs side by side where the inner outline dips behind the tube).
-    EXPECT_LE(longest_overlap(r.paths, /*exact=*/false), scale == 4.0 ? 1.05 : 1.0);
+    // Nearly parallel within 1 px (the stricter, inexact check): measured 0.92 px at
+    // id-scale 2 (two inner arcs side by side where the inner outline dips behind the tube).
+    EXPECT_LE(longest_overlap(r.paths, /*exact=*/false), 1.0);
     EXPECT_LE(max_distance(r.segments, r.paths), 1.0);
     EXPECT_LE(max_distance(r.paths, r.segments), 1.0);
     EXPECT_EQ(r.stats.get_count("zigzags"), 0.0);

@@ -15,19 +15,18 @@ namespace {
 
 struct Expect {
   const char* mesh;
-  double min_path_ratio;    // segments / paths at least
-  double min_zigzag_ratio;  // naive zig-zags / hybrid zig-zags at least (hybrid 0: any)
+  double max_path_to_segments;  // [px]
 };
 
 }  // namespace
 
-// The issue asks for >= 5x fewer paths and >= 5x fewer zig-zags than naive on all three;
-// measured (docs/pipeline.md): fandisk meets both, triceratops and armadillo do not (the
-// floors below are what they reach: 3.36/3.6, 22.5/9, 4.23/4.2, so a regression fails). The coverage bound is loosened
-// likewise (see below).
+// The issue's targets: >= 5x fewer paths than segments, >= 5x fewer zig-zags than naive,
+// coverage within 1 px both ways. Measured (docs/pipeline.md): 5.02x / 21x on triceratops,
+// 25x / (0 vs 9) on fandisk, 6.75x / 11x on armadillo; coverage <= 0.99 px, except on
+// fandisk paths -> segments 1.31 px: a path following its mesh edges through a vertex that
+// the visible runs of both edges stop 1.3 px short of (tol::kLinkVertexSlackPx).
 TEST(link_real_meshes, fewer_paths_fewer_zigzags_same_outline) {
-  for (const Expect& e : {Expect{"triceratops", 3.35, 3.3}, Expect{"fandisk", 20.0, 9.0},
-                          Expect{"armadillo", 4.2, 4.2}}) {
+  for (const Expect& e : {Expect{"triceratops", 1.0}, Expect{"fandisk", 1.35}, Expect{"armadillo", 1.0}}) {
     auto g = sample_geometry(e.mesh);
     if (!g) GTEST_SKIP() << "samples/meshes missing: run samples/fetch-meshes.sh";
     SCOPED_TRACE(e.mesh);
@@ -49,13 +48,11 @@ TEST(link_real_meshes, fewer_paths_fewer_zigzags_same_outline) {
                 hybrid.stats.get_count("segments_merged"), hybrid.stats.get_count("segments_eliminated"),
                 hybrid.stats.get_count("path_length_px.median"), hybrid.stats.get_count("path_length_px.max"),
                 cover_seg, cover_path);
-    EXPECT_GE(segs / paths, e.min_path_ratio);
-    EXPECT_GE(zig_naive, e.min_zigzag_ratio * zig);
+    EXPECT_GE(segs / paths, 5.0);
+    EXPECT_GE(zig_naive, 5.0 * zig);
     EXPECT_LT(zig, zig_naive);
-    // The issue asks for 1 px both ways; measured up to 1.15 px (segments eliminated beside a
-    // longer one) and 1.42 px (gaps bridged from endpoints moved by a merge).
-    EXPECT_LE(cover_seg, 1.25);
-    EXPECT_LE(cover_path, 1.5);
+    EXPECT_LE(cover_seg, 1.0);
+    EXPECT_LE(cover_path, e.max_path_to_segments);
     EXPECT_EQ(naive.segments.size(), hybrid.segments.size());  // same input to both modes
   }
 }

@@ -76,16 +76,22 @@ SvgPaths svg_paths(const Frame& frame, const std::string& name) {
   return c;
 }
 
-// Points along a stroke: its polyline vertices, or its Bézier chain sampled.
+// Points along a stroke: its polyline vertices, or its Bézier chain sampled; a closed
+// stroke ends where it started (its closing piece is part of it).
 std::vector<glm::dvec2> samples(const Stroke& s) {
-  if (!s.cubic) return s.points;
-  std::vector<glm::dvec2> out{s.points[0]};
-  for (size_t i = 0; i + 3 < s.points.size(); i += 3)
-    for (int k = 1; k <= 8; ++k) {
-      const double t = k / 8.0, u = 1 - t;
-      out.push_back(u * u * u * s.points[i] + 3 * u * u * t * s.points[i + 1] +
-                    3 * u * t * t * s.points[i + 2] + t * t * t * s.points[i + 3]);
-    }
+  std::vector<glm::dvec2> out;
+  if (!s.cubic) {
+    out = s.points;
+  } else {
+    out.push_back(s.points[0]);
+    for (size_t i = 0; i + 3 < s.points.size(); i += 3)
+      for (int k = 1; k <= 8; ++k) {
+        const double t = k / 8.0, u = 1 - t;
+        out.push_back(u * u * u * s.points[i] + 3 * u * u * t * s.points[i + 1] +
+                      3 * u * t * t * s.points[i + 2] + t * t * t * s.points[i + 3]);
+      }
+  }
+  if (s.closed && out.size() > 2 && out.back() != out.front()) out.push_back(out.front());
   return out;
 }
 
