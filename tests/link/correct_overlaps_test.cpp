@@ -42,6 +42,13 @@ double covered_x(std::vector<Segment> segs) {
 
 // Whether two segments overlap (one endpoint projects strictly inside the other) and are
 // nearly parallel: what correction must leave none of.
+// Distance from p to segment s.
+double distance(glm::dvec2 p, const Segment& s) {
+  const glm::dvec2 d = s.b - s.a;
+  const double t = std::clamp(glm::dot(p - s.a, d) / glm::dot(d, d), 0.0, 1.0);
+  return glm::length(s.a + d * t - p);
+}
+
 bool overlap_nearly_parallel(const Segment& s, const Segment& t, double max_deg) {
   if (angle_deg(s, t) >= max_deg) return false;
   return geom::projects_strictly_inside(t.a, s.a, s.b) || geom::projects_strictly_inside(t.b, s.a, s.b) ||
@@ -82,8 +89,10 @@ TEST(correct_overlaps, leaves_other_pairs_alone) {
   EXPECT_EQ(correct_overlaps({seg({1, 1}, {1, 1}, 0)}).eliminated, 1u);  // zero length
 }
 
-// Seeded random sets of nearly collinear, overlapping segments: afterwards no two overlap
-// and are nearly parallel, and the covered length is unchanged within 1 px.
+// Seeded random sets of nearly collinear, overlapping segments (lateral offsets up to 1.6 px):
+// after the paper's correction (absorb_px 0) no two overlap and are nearly parallel, after
+// the default one (within 1 px) only pairs more than 1 px apart do; either way the covered
+// length is unchanged within 1 px.
 TEST(correct_overlaps, random_nearly_collinear_sets) {
   std::mt19937 rng(20240607);
   std::uniform_real_distribution<double> x0(0, 200), len(0.5, 40), off(-0.8, 0.8), ang(-0.6, 0.6);
@@ -114,6 +123,20 @@ TEST(correct_overlaps, random_nearly_collinear_sets) {
         EXPECT_FALSE(overlap_nearly_parallel(out.segments[i], out.segments[j], 1.0))
             << "trial " << trial << " pair " << i << "," << j << ": (" << out.segments[i].a.x << "," << out.segments[i].a.y << ")-(" << out.segments[i].b.x << "," << out.segments[i].b.y << ") (" << out.segments[j].a.x << "," << out.segments[j].a.y << ")-(" << out.segments[j].b.x << "," << out.segments[j].b.y << ") angle " << angle_deg(out.segments[i], out.segments[j]);
     EXPECT_NEAR(covered_x(out.segments), before, 1.0) << "trial " << trial;
+    // With the default reach (1 px) a pair may stay overlapping and nearly parallel only when
+    // correcting it would move a point farther than the reach: an overlapping end lies more
+    // than 1 px from the other segment.
+    const CorrectedSegments near = correct_overlaps(segs);
+    EXPECT_NEAR(covered_x(near.segments), before, 1.0) << "trial " << trial;
+    for (size_t i = 0; i < near.segments.size(); ++i)
+      for (size_t j = i + 1; j < near.segments.size(); ++j) {
+        const Segment &s = near.segments[i], &t = near.segments[j];
+        if (!overlap_nearly_parallel(s, t, 1.0)) continue;
+        double farthest = 0.0;
+        for (const auto& [p, other] : {std::pair{s.a, &t}, std::pair{s.b, &t}, std::pair{t.a, &s}, std::pair{t.b, &s}})
+          if (geom::projects_strictly_inside(p, other->a, other->b)) farthest = std::max(farthest, distance(p, *other));
+        EXPECT_GT(farthest, 1.0) << "trial " << trial << " pair " << i << "," << j;
+      }
   }
   EXPECT_GT(merged, 100u);  // both rules were exercised
   EXPECT_GT(eliminated, 100u);
