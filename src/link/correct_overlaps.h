@@ -24,7 +24,9 @@ struct CorrectedSegments {
 ///   overlapped end both move to the midpoint between them (Figure 4a), so the two then
 ///   meet end to end; depth and edge parameter follow along each segment.
 /// Projections are decided by exact predicates (geom/predicates.h) on the longer segment's
-/// line. Passes repeat until nothing changes. Zero-length segments are eliminated.
+/// line. A pair is corrected only when the points moved or dropped lie within
+/// opt.absorb_px of the other segment (no bound when it is 0). Passes repeat until nothing
+/// changes. Zero-length segments are eliminated.
 CorrectedSegments correct_overlaps(std::vector<Segment> segments, const LinkOptions& opt = {});
 
 }  // namespace inkline

@@ -21,8 +21,10 @@ struct LinkOptions {
   double max_gap_px = 2.0;  // [output px]
   /// §5.3 n: side of the square searched in the ID image around each segment end.
   int search_px = 3;  // [ID-image px], odd
-  /// Parasites (absorb_parasites): a segment lying wholly within this distance of longer
-  /// ones is eliminated before linking; 0 keeps them all.
+  /// Reach of the corrections: segments (before linking) and paths (after it) lying wholly
+  /// within this distance of longer ones are eliminated as parasites (absorb_parasites), and
+  /// §5.2's merges and eliminations only join segments within it of each other. 0 keeps
+  /// every parasite and corrects as the paper does, however far apart.
   double absorb_px = 1.0;  // [output px]
   /// Rounds of the divorced segments' "second chance" (§5.3) before giving up.
   int second_chance_rounds = 4;  // [1]
