@@ -7,6 +7,7 @@
 #include <cairo.h>
 
 #include "core/errors.h"
+#include "core/math.h"
 #include "core/temp_file.h"
 
 namespace inkline {
@@ -71,7 +72,7 @@ void write_accuracy_plot(const std::string& png_path, const std::vector<PlotSeri
   cairo_show_text(cr, x_label.c_str());
   cairo_save(cr);
   cairo_move_to(cr, 20, T + ph / 2 + 60);
-  cairo_rotate(cr, -M_PI / 2);
+  cairo_rotate(cr, -kPi / 2);
   cairo_show_text(cr, y_label.c_str());
   cairo_restore(cr);
   cairo_set_font_size(cr, 16);
@@ -103,7 +104,7 @@ void write_accuracy_plot(const std::string& png_path, const std::vector<PlotSeri
     for (const auto& p : s.points) {
       if (!(p.x > 0)) continue;
       const double py = std::max(p.y, y_min - 0.02 * (1 - y_min));
-      cairo_arc(cr, X(p.x), Y(py), 3.5, 0, 2 * M_PI);
+      cairo_arc(cr, X(p.x), Y(py), 3.5, 0, 2 * kPi);
       cairo_fill(cr);
       cairo_move_to(cr, X(p.x) + 5, Y(py) - 5);
       cairo_show_text(cr, p.label.c_str());

@@ -12,6 +12,8 @@
 #include <pugixml.hpp>
 
 #include "core/errors.h"
+#include "core/math.h"
+#include "core/tolerances.h"
 
 namespace inkline {
 namespace {
@@ -66,7 +68,6 @@ struct Reader {
         if (a.size() < lo || a.size() > hi) fail("transform '" + name + "' has the wrong number of values");
       };
       Affine t(1.0);
-      const double deg = 3.14159265358979323846 / 180.0;
       if (name == "matrix") {
         need(6, 6);
         t = matrix(a[0], a[1], a[2], a[3], a[4], a[5]);
@@ -78,15 +79,15 @@ struct Reader {
         t = matrix(a[0], 0, 0, a.size() > 1 ? a[1] : a[0], 0, 0);
       } else if (name == "rotate") {
         if (a.size() != 1 && a.size() != 3) fail("transform 'rotate' has the wrong number of values");
-        const double c = std::cos(a[0] * deg), sn = std::sin(a[0] * deg);
+        const double c = std::cos(radians(a[0])), sn = std::sin(radians(a[0]));
         t = matrix(c, sn, -sn, c, 0, 0);
         if (a.size() == 3) t = matrix(1, 0, 0, 1, a[1], a[2]) * t * matrix(1, 0, 0, 1, -a[1], -a[2]);
       } else if (name == "skewX") {
         need(1, 1);
-        t = matrix(1, 0, std::tan(a[0] * deg), 1, 0, 0);
+        t = matrix(1, 0, std::tan(radians(a[0])), 1, 0, 0);
       } else if (name == "skewY") {
         need(1, 1);
-        t = matrix(1, std::tan(a[0] * deg), 0, 1, 0, 0);
+        t = matrix(1, std::tan(radians(a[0])), 0, 1, 0, 0);
       } else {
         fail("unknown transform '" + name + "'");
       }
@@ -114,7 +115,7 @@ struct Reader {
     auto dist = [&](glm::dvec2 p) {
       return len > 0 ? std::abs(d.x * (p.y - p0.y) - d.y * (p.x - p0.x)) / len : glm::length(p - p0);
     };
-    if (depth >= 16 || std::max(dist(p1), dist(p2)) <= opt.flatten_tol_px) {
+    if (depth >= tol::kDiffMaxFlattenDepth || std::max(dist(p1), dist(p2)) <= opt.flatten_tol_px) {
       line.push_back(p3);
       return;
     }
@@ -332,7 +333,7 @@ struct SegmentGrid {
       }
     if (segs.empty()) return;
     const glm::dvec2 size = hi - lo;
-    const double area = std::max(size.x, 1e-9) * std::max(size.y, 1e-9);
+    const double area = std::max(size.x, tol::kDiffMinExtentPx) * std::max(size.y, tol::kDiffMinExtentPx);
     cell = std::max({min_cell, std::sqrt(area / double(segs.size())), std::max(size.x, size.y) / 2048.0});
     gx = std::max(1, int(std::ceil(size.x / cell)) + 1);
     gy = std::max(1, int(std::ceil(size.y / cell)) + 1);
@@ -360,12 +361,7 @@ struct SegmentGrid {
     }
   }
 
-  static double dist(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b) {
-    const glm::dvec2 d = b - a;
-    const double l2 = glm::dot(d, d);
-    const double u = l2 > 0 ? std::clamp(glm::dot(p - a, d) / l2, 0.0, 1.0) : 0.0;
-    return glm::length(p - (a + d * u));
-  }
+  static double dist(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b) { return distance_to_segment(p, a, b); }
 
   // Distance from p to the nearest segment (inf when there are none): rings of cells
   // around p's cell until the ring is farther than the best found.
@@ -406,7 +402,7 @@ double length_of(const Polylines& lines) {
 
 // Share of `from`'s length within tol of `to`, and the largest distance of `from` to `to`.
 std::pair<double, double> directed(const Polylines& from, const SegmentGrid& to, const DiffOptions& opt) {
-  const double step = std::max(1e-6, std::min(opt.max_sample_step_px, opt.tol_px / 4.0));
+  const double step = std::max(tol::kDiffMinStepPx, std::min(opt.max_sample_step_px, opt.tol_px / 4.0));
   double total = 0, within = 0, worst = 0;
   for (const auto& l : from) {
     if (l.size() == 1) worst = std::max(worst, to.nearest(l[0]));
@@ -450,7 +446,7 @@ SvgGeometry read_svg_geometry(const std::string& path, const SvgReadOptions& opt
 
 DiffResult diff_polylines(const Polylines& a, const Polylines& b, const DiffOptions& opt) {
   DiffResult r;
-  const double min_cell = std::max(opt.tol_px, 1e-6);
+  const double min_cell = std::max(opt.tol_px, tol::kDiffMinStepPx);
   const SegmentGrid ga(a, min_cell), gb(b, min_cell);
   r.length_a = length_of(a);
   r.length_b = length_of(b);

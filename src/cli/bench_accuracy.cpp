@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "cli/diff_command.h"
+#include "cli/bench_accuracy.h"
 #include "cli/options.h"
 #include "core/errors.h"
 #include "core/temp_file.h"
@@ -18,6 +18,7 @@
 #include "export/svg_diff.h"
 #include "pipeline/prepare_scene.h"
 #include "pipeline/render_frame.h"
+#include "raster/scene_renderers.h"
 #include "scene/scene.h"
 
 namespace inkline {
@@ -26,8 +27,10 @@ const char* const kBenchAccuracyHelp = R"(Usage: inkline bench-accuracy [options
 
 Renders each mesh (fitted, the default camera: eye 2.5,-2.5,1.8, fov 35) with the exact
 visibility and with the ID image at each id-scale; prints a Markdown table of the median
-frame time (render_frame: detect + ID image + visibility) and precision / recall / F1 /
-Hausdorff of the visible segments against the exact mode at 0.5 px and 1 px.
+frame time (the whole render_frame: detect, ID image or exact visibility, visible segments,
+linking and the plain strokes), the median of the visibility stages alone (ID image +
+visible segments, or exact visibility), and precision / recall / F1 / Hausdorff of the
+visible segments against the exact mode at 0.5 px and 1 px.
   --meshes A,B,..   sample meshes (default triceratops,fandisk,armadillo,elephant)
   --sizes N,M       square output sizes in px (default 512,2048)
   --scales K,..     id-scales (default 0.5,1,2,4)
@@ -115,13 +118,15 @@ int bench_accuracy_command(int argc, char** argv) {
       s.camera_given = true;
       s.camera.width = s.camera.height = size;
       const PreparedScene scene = prepare_scene(s);
-      IdRenderer ids(scene.geometry);
+      RendererNeeds needs;  // the ID image (the exact runs draw without it)
+      needs.id_image = true;
+      SceneRenderers renderers(scene.geometry, needs);
       auto run = [&](const FrameOptions& opt, double& median_ms, double& median_vis) {
         std::vector<double> ms, vis;
         FrameResult r;
         for (int k = 0; k < reps; ++k) {
           Timer t;
-          r = render_frame(scene.geometry, ids, scene.camera, opt);
+          r = render_frame(scene.geometry, scene.camera, opt, renderers);
           ms.push_back(t.ms());
           vis.push_back(std::max(0.0, r.stats.get_ms("id_image", 0)) + r.stats.get_ms("visibility", 0));
         }

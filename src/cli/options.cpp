@@ -2,11 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
-#include <sstream>
+#include <filesystem>
 
 #include "core/errors.h"
-#include "stylize/style.h"
+#include "core/limits.h"
+#include "core/tolerances.h"
+#include "scene/parse_text.h"
 
 namespace inkline {
 
@@ -17,6 +18,8 @@ Usage:
   inkline render INPUT [options]
                                render a scene file (.xml) or a mesh (.off .obj .ply .stl)
   inkline render --help        the render options
+  inkline settings [--markdown]
+                               every setting: flag, scene attribute, default, range
   inkline diff A.svg B.svg [--tol PX] [--min R] [--json]
                                compare two drawings (exit 0 same, 1 different)
   inkline bench-accuracy [...] the speed / accuracy table of docs/accuracy.md
@@ -26,92 +29,127 @@ Documentation: docs/pipeline.md, docs/scene-format.md. Exit codes: 0 success,
 2 bad input or options, 1 internal failure.
 )";
 
-const char* const kRenderHelp = R"(Usage: inkline render INPUT [options]
-
-INPUT is a scene file (.xml, docs/scene-format.md) or a mesh file (.off .obj .ply .stl).
-For a bare mesh, --fit is on and the camera frames the whole fitted mesh from the
-direction (2.5, -2.5, 1.8), z up, fov 35 (unless camera options are given).
-
-Camera (override the scene):
-  --eye X,Y,Z         eye position            (default 2.5,-2.5,1.8 when any is given)
-  --target X,Y,Z      point looked at         (default 0,0,0)
-  --up X,Y,Z          up direction            (default 0,0,1)
-  --fov DEG           vertical field of view  (default 35)
-  --size WxH          output size in px       (default 512x512)
-  --fit               fit every mesh: bounding-box centre at the origin, largest side 1
-
-Lines:
-  --lines KINDS       kinds drawn: silhouette,border,crease (default all three)
-  --crease-angle DEG  dihedral angle above which an edge is a crease (default 60)
-  --id-scale K        ID reference image resolution / output resolution (default 1)
-  --visibility MODE   id (the ID reference image, default) or exact (object space, the
-                      reference of docs/accuracy.md; slower)
-
-Style (docs/styles.md):
-  --style PRESET      draw the lines with a preset style: ink, brush (filled outlines),
-                      sketchy, technical (centerlines); default: the scene's <style>s, or
-                      plain 1.5 px centerlines
-  --clean-outlines    make every outline polygon simple (CGAL Boolean operations), for
-                      cutting plotters and print RIPs
-
-Linking (docs/pipeline.md, "Overlap correction and linking"):
-  --linking MODE      hybrid (overlap correction + image-space linking, default) or naive
-                      (chain edges meeting at mesh vertices, for comparison)
-  --link-angle DEG    largest angle between linked segments, theta_max (default 45)
-  --link-gap PX       largest gap between linked segment ends, D_max (default 2)
-  --merge-angle DEG   segments closer to parallel than this are merged (default 1)
-  --absorb PX         segments lying wholly within PX of longer ones are dropped as
-                      parasites before linking (default 1; 0 keeps them)
-  --color-paths       draw each path in its own colour, to see how segments were linked
-                      (plain lines only; ignored with --style)
-  --smooth PX         draw each path as cubic Beziers within PX of it (default 0: off)
-
-Hatching (docs/pipeline.md, "Hatching"):
-  --hatch             shade the surfaces with pen strokes matching the Lambert tone (off)
-  --light X,Y,Z       direction towards the infinite light (default: the scene's, -1,-2,2)
-  --hatch-density D   stroke density: below 1 sparser and lighter; from 1 up the tone is matched (default 1)
-  --hatch-min-length PX  strokes shorter than this are dropped (default 4)
-  --hatch-steps N     1 px steps from the centre point along the stroke, each way (default 10)
-  --hatch-tolerance T stop when the largest tone difference (0-255) is below T (default 24)
-  --hatch-wiggle PX   displacement of the Bezier control points (default 1)
-
-Output:
-  -o PATTERN          output file; format from the extension (.svg .pdf .png); #### is the
-                      zero-padded frame number; repeatable (default: the scene's outputs, or
-                      inkline-out/NAME.svg, .pdf and .png)
-  --stats FILE.json   per-frame milliseconds of each stage and counts
-  -q, --quiet         do not print the paths written
-)";
-
 namespace {
+
+constexpr int kHelpColumn = 22;  // where the flag descriptions of --help start
+constexpr int kHelpWidth = 92;   // the widest --help line
 
 [[noreturn]] void bad(const std::string& opt, const std::string& what) {
   throw InputError("option '" + opt + "': " + what);
 }
 
-glm::dvec3 parse_vec3(const std::string& opt, const std::string& text) {
-  std::stringstream in(text);
-  std::string part;
-  std::vector<double> v;
-  while (std::getline(in, part, ',')) v.push_back(parse_number(opt, part));
-  if (v.size() != 3) bad(opt, "expected X,Y,Z, got '" + text + "'");
-  return {v[0], v[1], v[2]};
+Complain complain_about(const std::string& flag) {
+  return [flag](const std::string& what) { bad(flag, what); };
+}
+
+// What --help shows of a flag's value: its choices when there are few, else a placeholder.
+std::string placeholder(const Setting<Scene>& s) {
+  if (s.type == SettingType::Choice) {
+    std::string words;
+    for (const std::string& c : s.choices) words += (words.empty() ? "" : "|") + c;
+    return words;
+  }
+  return value_placeholder(s.type, s.unit);
+}
+
+// text wrapped to kHelpWidth, continuation lines indented to kHelpColumn.
+std::string wrap(const std::string& first, const std::string& text) {
+  std::string out = first;
+  if (int(out.size()) < kHelpColumn) out.append(size_t(kHelpColumn - int(out.size())), ' ');
+  else out += "\n" + std::string(kHelpColumn, ' ');
+  int column = kHelpColumn;
+  bool line_start = true;
+  size_t i = 0;
+  while (i < text.size()) {
+    const size_t sp = text.find(' ', i);
+    const std::string word = text.substr(i, sp == std::string::npos ? std::string::npos : sp - i);
+    i = sp == std::string::npos ? text.size() : sp + 1;
+    if (!line_start && column + 1 + int(word.size()) > kHelpWidth) {
+      out += "\n" + std::string(kHelpColumn, ' ');
+      column = kHelpColumn;
+      line_start = true;
+    }
+    if (!line_start) out += ' ', ++column;
+    out += word;
+    column += int(word.size());
+    line_start = false;
+  }
+  return out + "\n";
+}
+
+std::string help_line(const Setting<Scene>& s) {
+  const Scene defaults;
+  std::string text = s.help + (s.unit.empty() || s.type == SettingType::Choice ? "" : " [" + s.unit + "]");
+  std::string notes;
+  const std::string d = s.show(defaults);
+  if (s.type != SettingType::Bool && !d.empty()) notes = "default " + d;
+  if ((s.type == SettingType::Number || s.type == SettingType::Whole) && !s.range.interval().empty())
+    notes += (notes.empty() ? "" : ", ") + std::string("in ") + s.range.interval();
+  if (!notes.empty()) text += " (" + notes + ")";
+  const std::string value = placeholder(s);
+  return wrap("  " + s.flag + (value.empty() ? "" : " " + value), text);
 }
 
 }  // namespace
 
 double parse_number(const std::string& opt, const std::string& text) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(v)) bad(opt, "'" + text + "' is not a finite number");
-  return v;
+  const std::optional<double> v = parse_double(text);
+  if (!v) bad(opt, "'" + text + "' is not a finite number");
+  return *v;
+}
+
+std::string render_help() {
+  std::string out = R"(Usage: inkline render INPUT [options]
+
+INPUT is a scene file (.xml, docs/scene-format.md) or a mesh file (.off .obj .ply .stl).
+For a bare mesh, --fit is on and the camera frames the whole fitted mesh from the
+direction (2.5, -2.5, 1.8), z up, fov 35 (unless --eye, --target or --up is given).
+Each option overrides the scene file's setting of the same name (inkline settings).
+)";
+  std::vector<std::string> groups;
+  for (const Setting<Scene>& s : scene_settings())
+    if (!s.flag.empty() && std::find(groups.begin(), groups.end(), s.group) == groups.end())
+      groups.push_back(s.group);
+  for (const std::string& g : groups) {
+    out += "\n" + g + ":\n";
+    for (const Setting<Scene>& s : scene_settings())
+      if (!s.flag.empty() && s.group == g) out += help_line(s);
+  }
+  out += "\nOutput:\n";
+  out += wrap("  -o PATTERN",
+              "output file; the format from the extension (.svg .pdf .png); #### is the "
+              "zero-padded frame number; repeatable (default: the scene's outputs, or "
+              "inkline-out/NAME.svg, .pdf and .png)");
+  out += wrap("  --stats FILE.json", "per-frame milliseconds of each stage and counts");
+  out += wrap("  -q, --quiet", "do not print the paths written");
+  return out;
+}
+
+std::string settings_listing(bool markdown) {
+  if (markdown) {
+    std::string out;
+    for (const std::string& e : documented_elements())
+      out += "<!-- settings:" + e + " -->\n" + markdown_table(element_rows(e)) + "<!-- /settings -->\n";
+    return out;
+  }
+  const Scene defaults;
+  std::string out = "setting                   flag                  default        type\n";
+  auto pad = [](std::string s, size_t n) { return s.size() < n ? s + std::string(n - s.size(), ' ') : s + " "; };
+  for (const Setting<Scene>& s : scene_settings()) {
+    if (s.custom) continue;
+    out += pad(s.element.empty() ? "(command line)" : s.element + "." + s.attribute, 26) +
+           pad(s.flag.empty() ? "-" : s.flag, 22) + pad(s.show(defaults).empty() ? "-" : s.show(defaults), 15) +
+           type_text(s.type, s.range, s.choices) + (s.unit.empty() ? "" : " [" + s.unit + "]") + "\n";
+  }
+  out += "\nPer mesh (<mesh>), per line choice (<lines>, <mesh>) and per <style>: "
+         "inkline settings --markdown, docs/scene-format.md, docs/styles.md.\n";
+  return out;
 }
 
 CliCommand parse_command_line(int argc, char** argv) {
   CliCommand cmd;
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty()) return cmd;  // the default sample scene
-  size_t i = 0;
   if (args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
     cmd.kind = CliCommand::Kind::Help;
     return cmd;
@@ -120,97 +158,69 @@ CliCommand parse_command_line(int argc, char** argv) {
     cmd.kind = CliCommand::Kind::Version;
     return cmd;
   }
+  if (args[0] == "settings") {
+    cmd.kind = CliCommand::Kind::Settings;
+    for (size_t i = 1; i < args.size(); ++i) {
+      if (args[i] == "--markdown") cmd.markdown = true;
+      else throw InputError("unknown option '" + args[i] + "' (inkline settings [--markdown])");
+    }
+    return cmd;
+  }
   if (args[0] != "render") throw InputError("unknown command '" + args[0] + "' (see inkline --help)");
-  ++i;
 
   RenderArgs& r = cmd.render;
-  auto value = [&](const std::string& opt) -> std::string {
-    if (i + 1 >= args.size()) bad(opt, "needs a value");
-    return args[++i];
-  };
-  for (; i < args.size(); ++i) {
+  Scene scratch;  // each value is checked as it is read, before any file is
+  for (size_t i = 1; i < args.size(); ++i) {
     const std::string& a = args[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= args.size()) bad(a, "needs a value");
+      return args[++i];
+    };
     if (a == "--help" || a == "-h") {
       cmd.kind = CliCommand::Kind::RenderHelp;
       return cmd;
-    } else if (a == "--eye") r.eye = parse_vec3(a, value(a));
-    else if (a == "--target") r.target = parse_vec3(a, value(a));
-    else if (a == "--up") r.up = parse_vec3(a, value(a));
-    else if (a == "--fov") {
-      r.fov_deg = parse_number(a, value(a));
-      if (!(*r.fov_deg > 0 && *r.fov_deg < 180)) bad(a, "must be between 0 and 180 degrees");
-    } else if (a == "--size") {
-      const std::string v = value(a);
-      int w = 0, h = 0;
-      char x = 0, extra = 0;
-      if (std::sscanf(v.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || x != 'x' || w <= 0 ||
-          h <= 0 || w > 65536 || h > 65536)
-        bad(a, "expected WxH with whole numbers from 1 to 65536, got '" + v + "'");
-      r.width = w;
-      r.height = h;
-    } else if (a == "--fit") r.fit = true;
-    else if (a == "--lines") {
-      EdgeKind k;
-      const std::string v = value(a);
-      if (!parse_edge_kinds(v, k)) bad(a, "unknown kind in '" + v + "' (silhouette, border, crease)");
-      r.lines = k;
-    } else if (a == "--crease-angle") {
-      r.crease_angle_deg = parse_number(a, value(a));
-      if (*r.crease_angle_deg < 0 || *r.crease_angle_deg > 180) bad(a, "must be between 0 and 180 degrees");
-    } else if (a == "--id-scale") {
-      r.id_scale = parse_number(a, value(a));
-      if (*r.id_scale <= 0 || *r.id_scale > 64) bad(a, "must be greater than 0 and at most 64");
-    } else if (a == "-o" || a == "--output") r.outputs.push_back(value(a));
-    else if (a == "--stats") r.stats_path = value(a);
-    else if (a == "--visibility") {
-      r.visibility = value(a);
-      if (r.visibility != "id" && r.visibility != "exact") bad(a, "expected 'id' or 'exact', got '" + r.visibility + "'");
+    } else if (a == "-o" || a == "--output") {
+      r.outputs.push_back(value());
+    } else if (a == "--stats") {
+      r.stats_path = value();
+    } else if (a == "-q" || a == "--quiet") {
+      r.quiet = true;
+    } else if (const Setting<Scene>* s = find_flag(a)) {
+      const std::string v = s->type == SettingType::Bool ? "true" : value();
+      s->set(scratch, v, complain_about(a));
+      r.settings.emplace_back(s, v);
+    } else if (!a.empty() && a[0] == '-') {
+      throw InputError("unknown option '" + a + "' (see inkline render --help)");
+    } else if (r.input.empty()) {
+      r.input = a;
+    } else {
+      throw InputError("unexpected argument '" + a + "': only one INPUT is taken");
     }
-    else if (a == "--style") {
-      r.style = value(a);
-      const auto& names = style_preset_names();
-      if (std::find(names.begin(), names.end(), r.style) == names.end())
-        bad(a, "unknown preset '" + r.style + "' (ink, brush, sketchy, technical)");
-    } else if (a == "--clean-outlines") r.clean_outlines = true;
-    else if (a == "--color-paths") r.color_paths = true;
-    else if (a == "--linking") {
-      r.linking = value(a);
-      if (*r.linking != "hybrid" && *r.linking != "naive") bad(a, "expected 'hybrid' or 'naive', got '" + *r.linking + "'");
-    } else if (a == "--link-angle" || a == "--merge-angle") {
-      const double v = parse_number(a, value(a));
-      if (!(v > 0 && v <= 180)) bad(a, "must be greater than 0 and at most 180 degrees");
-      (a == "--link-angle" ? r.link_angle_deg : r.merge_angle_deg) = v;
-    } else if (a == "--link-gap" || a == "--smooth" || a == "--absorb") {
-      const double v = parse_number(a, value(a));
-      if (v < 0 || v > 1000) bad(a, "must be between 0 and 1000 px");
-      (a == "--link-gap" ? r.link_gap_px : a == "--smooth" ? r.smooth_px : r.absorb_px) = v;
-    }
-    else if (a == "--hatch") r.hatch = true;
-    else if (a == "--light") {
-      r.light = parse_vec3(a, value(a));
-      if (glm::length(*r.light) == 0.0) bad(a, "the light direction is zero");
-    } else if (a == "--hatch-density") {
-      r.hatch_density = parse_number(a, value(a));
-      if (!(*r.hatch_density > 0 && *r.hatch_density <= 100)) bad(a, "must be greater than 0 and at most 100");
-    } else if (a == "--hatch-min-length" || a == "--hatch-wiggle") {
-      const double v = parse_number(a, value(a));
-      if (v < 0 || v > 1000) bad(a, "must be between 0 and 1000 px");
-      (a == "--hatch-min-length" ? r.hatch_min_length_px : r.hatch_wiggle_px) = v;
-    } else if (a == "--hatch-tolerance") {
-      r.hatch_tolerance = parse_number(a, value(a));
-      if (!(*r.hatch_tolerance > 0 && *r.hatch_tolerance <= 255)) bad(a, "must be greater than 0 and at most 255");
-    } else if (a == "--hatch-steps") {
-      const double v = parse_number(a, value(a));
-      if (v != std::floor(v) || v < 1 || v > 10000) bad(a, "must be a whole number from 1 to 10000");
-      r.hatch_steps = int(v);
-    }
-    else if (a == "-q" || a == "--quiet") r.quiet = true;
-    else if (!a.empty() && a[0] == '-') throw InputError("unknown option '" + a + "' (see inkline render --help)");
-    else if (r.input.empty()) r.input = a;
-    else throw InputError("unexpected argument '" + a + "': only one INPUT is taken");
   }
   if (r.input.empty()) throw InputError("inkline render: missing INPUT (a scene or mesh file)");
   return cmd;
+}
+
+void apply_settings(const RenderArgs& args, Scene& scene) {
+  for (const auto& [s, v] : args.settings) s->set(scene, v, complain_about(s->flag));
+  const Camera& cam = scene.camera;
+  if (cam.eye == cam.target)
+    throw InputError("options '--eye' and '--target': the eye is at the target");
+  if (glm::length(glm::cross(glm::normalize(cam.target - cam.eye), glm::normalize(cam.up))) <
+      tol::kMinUpViewSine)
+    throw InputError("option '--up': parallel to the view direction (or zero)");
+  const int longest = std::max(cam.width, cam.height);
+  if (std::ceil(scene.frame.id_scale * longest) > limits::kMaxImageSidePx)
+    throw InputError("options '--id-scale' and '--size': the ID image would be larger than " +
+                     std::to_string(limits::kMaxImageSidePx) + " px");
+  if (!args.outputs.empty()) {
+    scene.output.name.clear();
+    scene.output.files = args.outputs;
+  }
+  if (scene.output.patterns().empty()) {
+    scene.output.name = "inkline-out/" + std::filesystem::path(scene.source).stem().string();
+    scene.output.formats = {"svg", "pdf", "png"};
+  }
 }
 
 }  // namespace inkline

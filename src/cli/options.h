@@ -1,42 +1,30 @@
 #pragma once
-// The command line: what to do, and the options that override the scene.
-#include <optional>
+// The command line: what to do, and the settings that override the scene. Every flag that
+// sets a scene setting comes from the settings table (scene/settings.h); the command line
+// adds only the input, the output files, --stats and --quiet.
 #include <string>
+#include <utility>
 #include <vector>
 
-#include <glm/glm.hpp>
-
-#include "core/edge_kind.h"
+#include "scene/scene.h"
+#include "scene/settings.h"
 
 namespace inkline {
 
 struct RenderArgs {
   std::string input;  // scene file or mesh file; empty = the default sample scene
-  std::optional<glm::dvec3> eye, target, up;
-  std::optional<double> fov_deg, crease_angle_deg, id_scale;
-  std::optional<int> width, height;
-  std::optional<EdgeKind> lines;
-  bool fit = false;
+  /// The settings given, in order, each with its value's text ("true" for a switch),
+  /// already checked; applied over the scene by apply_settings().
+  std::vector<std::pair<const Setting<Scene>*, std::string>> settings;
   std::vector<std::string> outputs;  // -o patterns; replace the scene's when given
   std::string stats_path;            // --stats FILE.json
-  std::string visibility;            // --visibility id|exact; empty = id (the default)
-  std::string style;                 // --style ink|brush|sketchy|technical; empty = the scene's
-  bool clean_outlines = false;       // --clean-outlines: simple outline polygons (CGAL)
-  bool color_paths = false;          // --color-paths: each linked path in its own colour
-  bool quiet = false;
-  // Linking (docs/pipeline.md, "Overlap correction and linking"); unset = the scene's, or LinkOptions' defaults.
-  std::optional<std::string> linking;  // --linking hybrid|naive
-  std::optional<double> link_angle_deg, link_gap_px, merge_angle_deg, smooth_px, absorb_px;
-  // Hatching (docs/pipeline.md "Hatching"); unset = HatchOptions' defaults.
-  bool hatch = false;                  // --hatch
-  std::optional<double> hatch_density, hatch_min_length_px, hatch_tolerance, hatch_wiggle_px;
-  std::optional<int> hatch_steps;      // --hatch-steps N
-  std::optional<glm::dvec3> light;     // --light X,Y,Z: direction towards the light
+  bool quiet = false;                // -q: do not print the paths written
 };
 
 struct CliCommand {
-  enum class Kind { Render, Help, RenderHelp, Version } kind = Kind::Render;
+  enum class Kind { Render, Help, RenderHelp, Settings, Version } kind = Kind::Render;
   RenderArgs render;
+  bool markdown = false;  // inkline settings --markdown
 };
 
 /// A whole string as a finite number; throws InputError("option 'OPT': …") otherwise.
@@ -45,7 +33,17 @@ double parse_number(const std::string& opt, const std::string& text);
 /// Parses argv. Throws InputError("option '--fov': …") for unknown options or bad values.
 CliCommand parse_command_line(int argc, char** argv);
 
+/// Lays the command line's settings over the scene, in the order given, then checks what
+/// they must agree on (eye and target, up, the ID image size) and sets the outputs: -o
+/// replaces the scene's, and a scene with none writes inkline-out/NAME.svg, .pdf and .png.
+/// Throws InputError naming the options.
+void apply_settings(const RenderArgs& args, Scene& scene);
+
 extern const char* const kMainHelp;
-extern const char* const kRenderHelp;
+/// `inkline render --help`: made from the settings table.
+std::string render_help();
+/// `inkline settings`: every setting, its spellings and its default; with markdown, the
+/// attribute tables of docs/scene-format.md and docs/styles.md, one per element.
+std::string settings_listing(bool markdown);
 
 }  // namespace inkline

@@ -4,6 +4,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "core/math.h"
 #include "core/tolerances.h"
 
 namespace inkline {
@@ -16,13 +17,13 @@ glm::dmat4 Camera::projection() const {
     const double h = ortho_height / 2.0, w = h * aspect;
     return glm::ortho(-w, w, -h, h, near_plane, far_plane);
   }
-  return glm::perspective(glm::radians(fovy_deg), aspect, near_plane, far_plane);
+  return glm::perspective(radians(fovy_deg), aspect, near_plane, far_plane);
 }
 
 glm::dvec3 Camera::view_dir() const { return glm::normalize(target - eye); }
 
 Camera with_depth_range(Camera cam, glm::dvec3 centre, double radius) {
-  const double r = std::max(radius, 1e-300) * tol::kDepthRangeMargin;
+  const double r = std::max(radius, tol::kMinBoundsRadius) * tol::kDepthRangeMargin;
   // Distance of the sphere's centre along the view direction.
   const double d = glm::dot(centre - cam.eye, cam.view_dir());
   double near_p = d - r, far_p = d + r;

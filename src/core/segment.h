@@ -6,6 +6,7 @@
 #include <glm/glm.hpp>
 
 #include "core/edge_kind.h"
+#include "core/math.h"
 
 namespace inkline {
 
@@ -23,9 +24,7 @@ struct Segment {
 /// Moves end `which` (0 = a, 1 = b) of s to p, a point on or near its line; depth and edge
 /// parameter are taken at p's projection onto the segment as it was (clamped to it).
 inline void move_segment_end(Segment& s, int which, glm::dvec2 p) {
-  const glm::dvec2 d = s.b - s.a;
-  const double dd = glm::dot(d, d);
-  const double u = dd > 0.0 ? glm::clamp(glm::dot(p - s.a, d) / dd, 0.0, 1.0) : 0.0;
+  const double u = nearest_on_segment(p, s.a, s.b);
   const double z = s.za + (s.zb - s.za) * u, t = s.ta + (s.tb - s.ta) * u;
   if (which == 0) s.a = p, s.za = z, s.ta = t;
   else s.b = p, s.zb = z, s.tb = t;

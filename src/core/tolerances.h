@@ -1,15 +1,26 @@
 #pragma once
-// Every tolerance inkline uses, named once, with its unit. Stage options (search radii,
-// angles the papers give) live in the stages' options structs; these are the numerical
-// guards that are not a user's choice.
+// Every tolerance inkline uses, named once, with its unit and why. Stage options (search
+// radii, angles the papers give) live in the options structs of src/options/; these are the
+// numerical guards and approximation steps that are not a user's choice. Units: [output px]
+// are pixels of the drawing, [ID-image px] pixels of the ID reference image (id-scale ×
+// output px), [world units] those of the scene, [1] a pure number.
 
 namespace inkline::tol {
+
+// ---------------------------------------------------------------------------------------
+// Camera and scene bounds.
 
 /// Near plane of an automatic camera, as a fraction of the scene's bounding radius, used
 /// when the eye is inside the bounding sphere (camera close to or inside the surface).
 constexpr double kNearFractionOfRadius = 1e-3;  // [1]
 /// Margin by which automatic near/far planes enclose the scene's bounding sphere.
 constexpr double kDepthRangeMargin = 1.01;  // [1], multiplies the radius
+/// A bounding sphere smaller than this (a scene that is one point) is taken as this big, so
+/// that automatic framing and depth ranges never divide by zero.
+constexpr double kMinBoundsRadius = 1e-300;  // [world units]
+
+// ---------------------------------------------------------------------------------------
+// ID reference image and visible segments.
 
 /// Polygon offset pushing faces back in the ID image so that an edge drawn on its own
 /// faces wins the depth test (glPolygonOffset factor and units).
@@ -24,6 +35,9 @@ constexpr double kScanStepPx = 1.0;  // [ID-image px]
 /// right at its ends. A visible run of samples that stops within this distance of the
 /// edge's (unclipped) end is extended to the end.
 constexpr double kLineEndSlackPx = 1.0;  // [ID-image px]
+
+// ---------------------------------------------------------------------------------------
+// Overlap correction and linking.
 
 /// Linking: a segment whose visible run stops at most this short of its edge's end may be
 /// linked from that end (the ID image's lines drop pixels at their ends, the scan misses a
@@ -43,6 +57,13 @@ constexpr double kLinkOverlapPx = 0.5;  // [output px]
 /// Without it triceratops keeps 8 zig-zags (naive: 43), armadillo 11 (56); with it, 2 and 4.
 constexpr double kLinkBridgeFreePx = 1.0;  // [output px]
 
+/// Sine of the angle between a camera's up and view directions below which they count as
+/// parallel: glm::lookAt would build a degenerate basis.
+constexpr double kMinUpViewSine = 1e-6;  // [1]
+
+// ---------------------------------------------------------------------------------------
+// Clipping and exact visibility.
+
 /// Clip-space w below which a point counts as at or behind the eye (perspective).
 constexpr double kMinClipW = 1e-12;  // [clip units]
 
@@ -53,12 +74,61 @@ constexpr double kExactDepthRel = 1e-9;  // [1]
 /// Exact visibility: visible pieces shorter than this are dropped (edges seen end-on).
 constexpr double kExactMinLengthPx = 1e-9;  // [output px]
 
+/// Overlap correction: passes over the candidate pairs at most. Every merge shortens two
+/// segments and every elimination removes one, so passes stop changing anything; this only
+/// bounds the loop.
+constexpr int kOverlapMaxPasses = 16;  // [passes]
+/// Parasite absorption: side of the grid cells indexing the kept pieces, a few times the
+/// reach, so that a piece is listed in few cells and a cell holds few pieces.
+constexpr double kAbsorbCellPx = 4.0;  // [output px]
+
+/// Bézier fitting (Schneider): Newton reparameterisation rounds before a piece is split
+/// (Schneider uses 4).
+constexpr int kFitReparamRounds = 4;  // [rounds]
+/// Bézier fitting: the curve is checked against the polyline at one sample per this much
+/// chord, and at least kFitMinSamples per piece, so that no bulge between samples escapes.
+constexpr double kFitSampleStepPx = 0.25;  // [output px]
+constexpr int kFitMinSamples = 16;         // [samples per piece]
+/// Bézier fitting: least-squares handle lengths below this fraction of the chord are
+/// degenerate; Schneider's fallback puts both handles at a third of the chord.
+constexpr double kFitMinHandleFraction = 1e-6;  // [1]
+
+// ---------------------------------------------------------------------------------------
+// Strokes and styles.
+
 /// Consecutive stroke points closer than this are one point (zero-length segments are
 /// dropped before stylizing).
 constexpr double kSamePointPx = 1e-9;  // [output px]
 /// A mesh whose NDC depth range is below this has a flat depth cue (factor 1).
 constexpr double kFlatDepthRangeNdc = 1e-12;  // [NDC depth]
+/// Distance cue: D (screen px per world unit at a mesh's centre) is measured over a step
+/// across the view of this fraction of the mesh's bounding-box diagonal (at least 1 world
+/// unit): short enough to be local, long enough to stay clear of rounding.
+constexpr double kCueStepFraction = 1e-2;  // [1]
+/// Style lengths that divide a stroke's length (max-spacing, the shortest band) are held at
+/// least this long, so that a zero never makes infinitely many vertices.
+constexpr double kMinStyleLengthPx = 1e-3;  // [output px]
+/// Stroke seeds hash the first point quantized to this: points this close seed alike, so a
+/// path moved by rounding noise keeps its wiggle.
+constexpr double kSeedQuantumPx = 1.0 / 64.0;  // [output px]
+/// Deepest recursion of --clean-outlines' split-in-halves step (2^depth pieces at most).
+constexpr int kCleanMaxSplitDepth = 12;  // [levels]
+/// Cubic Béziers are flattened into this many chords where strokes are rasterized (the
+/// silhouette image, tone_error, hatching's clearance test): well within 0.1 px for strokes
+/// tens of px long.
+constexpr int kFlattenCubicChords = 16;  // [chords per cubic]
 
+// ---------------------------------------------------------------------------------------
+// Tone, direction and silhouette images; hatching.
+
+/// Hatching shadow map: a scene smaller than this is lit through a box of this radius (the
+/// map's float depth range would vanish).
+constexpr double kMinShadowBoxRadius = 1e-12;  // [world units]
+/// Hatching shadow map: the slope term of the lookup bias uses tan(angle between normal and
+/// light), its n·l held at least kShadowMinCosLight and the tan at most kShadowMaxTanLight
+/// (grazing light would make the bias unbounded).
+constexpr double kShadowMinCosLight = 1e-3;  // [1]
+constexpr double kShadowMaxTanLight = 10.0;  // [1]
 /// Hatching shadow map: slope-scaled polygon offset of the shadow pass (glPolygonOffset
 /// factor and units), and the depth bias of the lookup, a constant plus a slope term times
 /// tan(angle between normal and light), both in shadow-map texels, so lit faces show no acne.
@@ -73,5 +143,30 @@ constexpr double kDirectionMinProjected = 1e-6;  // [output px per world unit of
 constexpr double kHatchSamePointPx = 1e-6;  // [output px]
 /// Hatching: the density parameter is clamped to at least this before it divides a width.
 constexpr double kHatchMinDensity = 1e-6;  // [1]
+/// Hatching: the render image draws each stroke as its quadratic Bézier in this many chords
+/// (strokes are at most 2 × steps px long: chords of a few px follow the gentle curve).
+constexpr int kHatchQuadraticChords = 8;  // [chords]
+/// The silhouette image's supercover widens each pixel square by this, so that a line
+/// through a pixel corner marks every pixel it touches despite rounding.
+constexpr double kSupercoverSlackPx = 1e-9;  // [output px]
+/// tone_error: standard deviation of the fixed Gaussian that both images are blurred with
+/// before they are compared, the scale at which hatching is read as tone. 2 px keeps the
+/// ripple of parallel 1 px lines spaced ≤ 5 px below 1 tone level, while shading features a
+/// few px wide survive.
+constexpr double kToneErrorBlurSigmaPx = 2.0;  // [output px]
+
+// ---------------------------------------------------------------------------------------
+// inkline diff.
+
+/// `inkline diff --tol 0` asks for the same geometry: points match when within this of the
+/// other drawing, the rounding of the distance computation (the same segment sampled and
+/// measured back is this close, not exactly 0).
+constexpr double kDiffSamePx = 1e-9;  // [px]
+/// SVG curves are split at most this many times when flattened (2^depth chords per curve).
+constexpr int kDiffMaxFlattenDepth = 16;  // [levels]
+/// The smallest sampling step, grid cell and box side the diff works with, so that a zero
+/// tolerance or a drawing of zero extent never divides by zero.
+constexpr double kDiffMinStepPx = 1e-6;  // [px]
+constexpr double kDiffMinExtentPx = 1e-9;  // [px]
 
 }  // namespace inkline::tol

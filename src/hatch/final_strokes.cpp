@@ -2,21 +2,11 @@
 
 #include <cmath>
 
+#include "core/random.h"
+#include "core/tolerances.h"
+
 namespace inkline {
 namespace {
-
-// A small deterministic generator (splitmix64): same seed → same numbers on every platform,
-// unlike the std distributions.
-struct Rng {
-  uint64_t s;
-  uint64_t next() {
-    uint64_t x = (s += 0x9e3779b97f4a7c15ull);
-    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
-    x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
-    return x ^ (x >> 31);
-  }
-  double uniform() { return double(next() >> 11) * (1.0 / 9007199254740992.0) * 2.0 - 1.0; }  // [-1, 1)
-};
 
 glm::dvec2 at_fraction(const std::vector<glm::dvec2>& path, double f) {
   const double x = f * double(path.size() - 1);
@@ -29,7 +19,7 @@ bool clear(const std::vector<glm::dvec2>& cubic_chain, const SilhouetteImage& li
   Stroke s;
   s.points = cubic_chain;
   s.cubic = true;
-  const std::vector<glm::dvec2> pl = stroke_polyline(s, 16);
+  const std::vector<glm::dvec2> pl = stroke_polyline(s, tol::kFlattenCubicChords);
   for (size_t i = 1; i < pl.size(); ++i)
     if (!for_each_supercover_pixel(pl[i - 1], pl[i], lines.width, lines.height, [&](int x, int y) {
           return !lines.at(x, y) && tone.on_object(x, y);
@@ -51,7 +41,7 @@ std::vector<glm::dvec2> fit_cubic(const std::vector<glm::dvec2>& path) {
 
 Layer final_strokes(const std::vector<HatchStroke>& strokes, const SilhouetteImage& lines,
                     const ToneImage& tone, const HatchOptions& opt) {
-  Layer layer{"hatching", {}};
+  Layer layer = make_layer(LayerKind::Hatching, "hatching");
   layer.strokes.reserve(strokes.size());
   for (const HatchStroke& h : strokes) {
     if (h.path.size() < 2) continue;
@@ -61,8 +51,14 @@ Layer final_strokes(const std::vector<HatchStroke>& strokes, const SilhouetteIma
     st.width = opt.pen_width_px;
     const std::vector<glm::dvec2> plain = fit_cubic(h.path);
     std::vector<glm::dvec2> wiggled = plain;
-    Rng rng{h.seed};
-    for (int k = 1; k <= 2; ++k) wiggled[size_t(k)] += opt.wiggle_px * glm::dvec2(rng.uniform(), rng.uniform());
+    SplitMix64 rng(h.seed);
+    for (int k = 1; k <= 2; ++k) {
+      // Drawn in this order (y, then x) on purpose: the files written before this was
+      // spelled out had GCC's right-to-left order of the constructor's arguments.
+      const double dy = rng.uniform_pm1();
+      const double dx = rng.uniform_pm1();
+      wiggled[size_t(k)] += opt.wiggle_px * glm::dvec2(dx, dy);
+    }
     if (clear(wiggled, lines, tone)) {
       st.points = std::move(wiggled);
     } else if (clear(plain, lines, tone)) {

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "core/frame.h"
-#include "hatch/hatch_options.h"
+#include "options/hatch_options.h"
 #include "hatch/place_strokes.h"
 #include "raster/silhouette_image.h"
 #include "raster/tone_image.h"

@@ -1,33 +1,34 @@
 #include "hatch/hatch_frame.h"
 
+#include "core/timer.h"
 #include "hatch/final_strokes.h"
 #include "hatch/tone_error.h"
 #include "raster/silhouette_image.h"
 
 namespace inkline {
 
-HatchFrame hatch_frame(const MeshGeometry& /*g*/, HatchRenderer& r, const Camera& cam,
-                       const std::vector<Stroke>& lines, const HatchOptions& opt, FrameStats& st,
+HatchFrame hatch_frame(SceneRenderers& renderers, const Camera& cam, glm::dvec3 light_dir,
+                       const std::vector<Stroke>& lines, const HatchOptions& opt,
                        const std::vector<HatchStroke>* previous) {
+  HatchFrame out;
   Timer t;
-  const ToneImage tone = r.tone.render(cam, opt.light_dir);
-  st.add_ms("tone_image", t.ms());
+  const ToneImage tone = renderers.tone().render(cam, light_dir);
+  out.ms.emplace_back("tone_image", t.ms());
   t.restart();
-  const DirectionImage direction = r.direction.render(cam);
-  st.add_ms("direction_image", t.ms());
+  const DirectionImage direction = renderers.direction().render(cam);
+  out.ms.emplace_back("direction_image", t.ms());
   t.restart();
   const SilhouetteImage sil = silhouette_image(lines, cam.width, cam.height);
-  st.add_ms("silhouette_image", t.ms());
+  out.ms.emplace_back("silhouette_image", t.ms());
   t.restart();
   HatchPlacement placed = place_strokes(tone, direction, sil, opt, previous);
-  st.add_ms("hatch_place", t.ms());
+  out.ms.emplace_back("hatch_place", t.ms());
   t.restart();
-  HatchFrame out;
   out.layer = final_strokes(placed.strokes, sil, tone, opt);
-  st.add_ms("hatch_final", t.ms());
+  out.ms.emplace_back("hatch_final", t.ms());
   t.restart();
   out.tone_error = compare_tone(out.layer.strokes, tone).error;
-  st.add_ms("hatch_tone_error", t.ms());
+  out.ms.emplace_back("hatch_tone_error", t.ms());
   out.strokes = std::move(placed.strokes);
   return out;
 }

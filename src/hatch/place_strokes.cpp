@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/errors.h"
+#include "core/random.h"
 #include "core/tolerances.h"
 #include "hatch/tone_error.h"
 
@@ -11,13 +12,6 @@ namespace inkline {
 namespace {
 
 constexpr int kLevels = 256;  // buckets of the priority queue: floor of the difference
-
-uint64_t splitmix64(uint64_t x) {
-  x += 0x9e3779b97f4a7c15ull;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
-  return x ^ (x >> 31);
-}
 
 // The placement state: the difference image, the bucket queue over it and the render image.
 class Placer {
@@ -123,7 +117,7 @@ class Placer {
     // strokes already drawn, scales the profile subtracted from the difference image, so that
     // the difference keeps tracking the drawn ink where strokes pack closer than the pen.
     const glm::dvec2 mid = s.path[s.path.size() / 2], ctrl = 2.0 * mid - 0.5 * (a + b);
-    constexpr int kPieces = 8;
+    constexpr int kPieces = tol::kHatchQuadraticChords;
     std::vector<glm::dvec2> quad;
     for (int k = 0; k <= kPieces; ++k) {
       const double t = double(k) / kPieces, r = 1.0 - t;
@@ -272,7 +266,7 @@ double stroke_ink(const HatchOptions& opt) {
 double min_half_width(const HatchOptions& opt) { return std::max(opt.blur_black_px, opt.pen_width_px); }
 
 uint64_t hatch_seed(int x, int y) {
-  return splitmix64((uint64_t(uint32_t(x)) << 32) | uint64_t(uint32_t(y)));
+  return mix64((uint64_t(uint32_t(x)) << 32) | uint64_t(uint32_t(y)));
 }
 
 HatchPlacement place_strokes(const ToneImage& tone, const DirectionImage& direction,
@@ -297,7 +291,6 @@ HatchPlacement place_strokes(const ToneImage& tone, const DirectionImage& direct
       if (s.path.empty() || s.length < opt.min_length_px) continue;
       if (std::abs(s.length - old.length) > opt.max_length_change * old.length) continue;
       s.seed = old.seed;
-      s.lifetime = old.lifetime;
       placer.accept(s);
       strokes.push_back(std::move(s));
       ++kept;

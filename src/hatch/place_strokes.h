@@ -9,7 +9,7 @@
 
 #include <glm/glm.hpp>
 
-#include "hatch/hatch_options.h"
+#include "options/hatch_options.h"
 #include "raster/direction_image.h"
 #include "raster/silhouette_image.h"
 #include "raster/tone_image.h"
@@ -25,7 +25,6 @@ struct HatchStroke {
   double blur_half_width = 0.0;    // of the blur profile [px]
   double blur_peak = 0.0;          // darkness of the blur profile on the stroke [0–255]
   uint64_t seed = 0;               // wiggle seed, from the centre point's coordinates
-  int lifetime = 0;                // frames left (animation; 0 = not used in one frame)
   glm::dvec2 a() const { return path.front(); }
   glm::dvec2 b() const { return path.back(); }
 };

@@ -3,18 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/math.h"
+#include "core/tolerances.h"
 #include "raster/silhouette_image.h"
 
 namespace inkline {
 namespace {
-
-// Distance from q to the segment a–b [px].
-double segment_distance(glm::dvec2 q, glm::dvec2 a, glm::dvec2 b) {
-  const glm::dvec2 d = b - a;
-  const double l2 = glm::dot(d, d);
-  const double t = l2 > 0.0 ? std::clamp(glm::dot(q - a, d) / l2, 0.0, 1.0) : 0.0;
-  return glm::length(q - (a + t * d));
-}
 
 }  // namespace
 
@@ -30,7 +24,7 @@ void pen_coverage(const std::vector<glm::dvec2>& pl, double pen_px, int width, i
     const int y1 = std::min(height - 1, int(std::floor(std::max(a.y, b.y) + reach)));
     for (int y = y0; y <= y1; ++y)
       for (int x = x0; x <= x1; ++x) {
-        const double d = segment_distance({x + 0.5, y + 0.5}, a, b);
+        const double d = distance_to_segment({x + 0.5, y + 0.5}, a, b);
         const double c = std::min(0.5, d + half) - std::max(-0.5, d - half);
         if (c <= 0.0) continue;
         const size_t i = size_t(y) * size_t(width) + size_t(x);
@@ -47,7 +41,7 @@ std::vector<float> ink_image(const std::vector<Stroke>& strokes, int width, int 
   std::vector<size_t> touched;
   for (const Stroke& s : strokes) {
     if (s.paint != Paint::Stroke || s.points.empty()) continue;
-    pen_coverage(stroke_polyline(s, 16), s.width, width, height, cover, touched);
+    pen_coverage(stroke_polyline(s, tol::kFlattenCubicChords), s.width, width, height, cover, touched);
     for (size_t i : touched) white[i] *= 1.0f - cover[i], cover[i] = 0.0f;
     touched.clear();
   }

@@ -6,14 +6,10 @@
 #include <vector>
 
 #include "core/stroke.h"
+#include "core/tolerances.h"
 #include "raster/tone_image.h"
 
 namespace inkline {
-
-/// Standard deviation of the fixed Gaussian that both images are blurred with before they are
-/// compared: the scale at which hatching is read as tone. 2 px keeps the ripple of parallel
-/// 1 px lines spaced ≤ 5 px below 1 tone level, while shading features a few px wide survive.
-constexpr double kToneErrorBlurSigmaPx = 2.0;  // [output px]
 
 /// Ink coverage of strokes as drawn, 0 (white) … 255 (black) per pixel, row-major, row 0 at
 /// the top. Each Paint::Stroke is flattened (cubics into 16 chords each) and drawn with a
@@ -43,6 +39,6 @@ struct ToneComparison {
 /// Compares the drawn strokes (e.g. the "hatching" layer) with the tone image: both blurred
 /// by the Gaussian of sigma, the mean absolute difference over tone.object pixels.
 ToneComparison compare_tone(const std::vector<Stroke>& strokes, const ToneImage& tone,
-                            double sigma = kToneErrorBlurSigmaPx);
+                            double sigma = tol::kToneErrorBlurSigmaPx);
 
 }  // namespace inkline

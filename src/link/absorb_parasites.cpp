@@ -6,12 +6,12 @@
 #include <map>
 #include <utility>
 
+#include "core/tolerances.h"
+
 namespace inkline {
 namespace {
 
-/// Side of the grid cells that index the kept pieces [output px]: a few times the reach, so
-/// that a piece is listed in few cells and a cell holds few pieces.
-constexpr double kCellPx = 4.0;
+constexpr double kCellPx = tol::kAbsorbCellPx;
 
 using Piece = std::pair<glm::dvec2, glm::dvec2>;
 

@@ -4,15 +4,12 @@
 #include <cmath>
 #include <utility>
 
+#include "core/math.h"
+#include "core/tolerances.h"
 #include "geom/predicates.h"
 
 namespace inkline {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-/// Passes over the candidate pairs at most. Every merge shortens two segments and every
-/// elimination removes one, so passes stop changing anything; this only bounds the loop.
-constexpr int kMaxPasses = 16;
 
 double length(const Segment& s) { return glm::length(s.b - s.a); }
 
@@ -24,12 +21,7 @@ bool nearly_parallel(glm::dvec2 u, glm::dvec2 v, double max_rad) {
 
 glm::dvec2 end(const Segment& s, int which) { return which == 0 ? s.a : s.b; }
 
-double distance_to(glm::dvec2 p, const Segment& s) {
-  const glm::dvec2 d = s.b - s.a;
-  const double dd = glm::dot(d, d);
-  const double u = dd > 0.0 ? std::clamp(glm::dot(p - s.a, d) / dd, 0.0, 1.0) : 0.0;
-  return glm::length(s.a + d * u - p);
-}
+double distance_to(glm::dvec2 p, const Segment& s) { return distance_to_segment(p, s.a, s.b); }
 
 }  // namespace
 
@@ -55,10 +47,10 @@ CorrectedSegments correct_overlaps(std::vector<Segment> segs, const LinkOptions&
   std::sort(pairs.begin(), pairs.end());
   pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
 
-  const double max_rad = opt.merge_angle_deg * kPi / 180.0;
+  const double max_rad = radians(opt.merge_angle_deg);
   // Within reach: a correction leaves every point of the segments within this of what stays.
   const double reach = opt.absorb_px > 0.0 ? opt.absorb_px : INFINITY;
-  for (int pass = 0; pass < kMaxPasses; ++pass) {
+  for (int pass = 0; pass < tol::kOverlapMaxPasses; ++pass) {
     bool changed = false;
     for (auto [i, j] : pairs) {
       if (!alive[i] || !alive[j]) continue;

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "core/segment.h"
-#include "link/link_options.h"
+#include "options/link_options.h"
 
 namespace inkline {
 

@@ -3,24 +3,19 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/math.h"
+#include "core/tolerances.h"
+
 namespace inkline {
 namespace {
 
 using glm::dvec2;
-constexpr double kPi = 3.14159265358979323846;
-/// Newton reparameterisation rounds before a piece is split (Schneider uses 4).
-constexpr int kReparamRounds = 4;
-/// Curve samples for the curve-to-polyline check: one per this many px of chord.
-constexpr double kSampleStepPx = 0.25;  // [output px]
-constexpr int kMinSamples = 16;         // [1] per piece
-/// Least-squares handle lengths below this fraction of the chord are degenerate: Schneider's
-/// fallback puts both handles at a third of the chord.
-constexpr double kMinHandleFraction = 1e-6;  // [1]
+using tol::kFitMinHandleFraction;
+using tol::kFitMinSamples;
+using tol::kFitReparamRounds;
+using tol::kFitSampleStepPx;
 
-dvec2 bez(const dvec2* c, double t) {
-  const double s = 1.0 - t;
-  return c[0] * (s * s * s) + c[1] * (3 * s * s * t) + c[2] * (3 * s * t * t) + c[3] * (t * t * t);
-}
+dvec2 bez(const dvec2* c, double t) { return cubic_point(c[0], c[1], c[2], c[3], t); }
 dvec2 bez1(const dvec2* c, double t) {  // first derivative
   const double s = 1.0 - t;
   return (c[1] - c[0]) * (3 * s * s) + (c[2] - c[1]) * (6 * s * t) + (c[3] - c[2]) * (3 * t * t);
@@ -32,13 +27,6 @@ dvec2 bez2(const dvec2* c, double t) {  // second derivative
 dvec2 unit(dvec2 v) {
   const double l = glm::length(v);
   return l > 0.0 ? v / l : dvec2(0.0);
-}
-
-double dist_to_segment(dvec2 p, dvec2 a, dvec2 b) {
-  const dvec2 d = b - a;
-  const double dd = glm::dot(d, d);
-  const double t = dd > 0.0 ? std::clamp(glm::dot(p - a, d) / dd, 0.0, 1.0) : 0.0;
-  return glm::length(a + d * t - p);
 }
 
 class Fitter {
@@ -58,7 +46,7 @@ class Fitter {
     std::vector<double> u = chord_params(first, last);
     dvec2 c[4];
     size_t split = (first + last) / 2;
-    for (int round = 0; round <= kReparamRounds; ++round) {
+    for (int round = 0; round <= kFitReparamRounds; ++round) {
       generate(first, last, u, t1, t2, c);
       double max_err = 0.0;
       split = max_error(first, last, u, c, max_err);
@@ -110,7 +98,7 @@ class Fitter {
       alpha2 = (C[0][0] * X[1] - C[1][0] * X[0]) / det;
     }
     const double chord = glm::length(p3 - p0);
-    if (!(alpha1 > kMinHandleFraction * chord) || !(alpha2 > kMinHandleFraction * chord)) alpha1 = alpha2 = chord / 3.0;
+    if (!(alpha1 > kFitMinHandleFraction * chord) || !(alpha2 > kFitMinHandleFraction * chord)) alpha1 = alpha2 = chord / 3.0;
     c[0] = p0;
     c[1] = p0 + t1 * alpha1;
     c[2] = p3 + t2 * alpha2;
@@ -132,12 +120,12 @@ class Fitter {
   // Samples of the curve all lie within err_ of the polyline piece first..last.
   bool curve_near_polyline(size_t first, size_t last, const dvec2* c) const {
     const double chord = glm::length(c[1] - c[0]) + glm::length(c[2] - c[1]) + glm::length(c[3] - c[2]);
-    const int n = std::max(kMinSamples, int(std::ceil(chord / kSampleStepPx)));
+    const int n = std::max(kFitMinSamples, int(std::ceil(chord / kFitSampleStepPx)));
     for (int k = 1; k < n; ++k) {
       const dvec2 q = bez(c, double(k) / n);
       double best = INFINITY;
       for (size_t i = first; i < last && best > err_; ++i)
-        best = std::min(best, dist_to_segment(q, p_[i], p_[i + 1]));
+        best = std::min(best, distance_to_segment(q, p_[i], p_[i + 1]));
       if (best > err_) return false;
     }
     return true;
@@ -169,7 +157,7 @@ std::vector<dvec2> fit_beziers(const std::vector<dvec2>& polyline, bool closed, 
 
   // Corners: vertices turning by more than corner_deg.
   const size_t n = pts.size();
-  const double cos_corner = std::cos(opt.corner_deg * kPi / 180.0);
+  const double cos_corner = std::cos(radians(opt.corner_deg));
   auto is_corner = [&](size_t i) {
     const dvec2 a = pts[(i + n - 1) % n], b = pts[i], c = pts[(i + 1) % n];
     return glm::dot(unit(b - a), unit(c - b)) < cos_corner;

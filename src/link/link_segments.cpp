@@ -4,6 +4,7 @@
 #include <cmath>
 #include <utility>
 
+#include "core/math.h"
 #include "core/tolerances.h"
 #include "geom/predicates.h"
 #include "link/assemble_paths.h"
@@ -11,11 +12,9 @@
 namespace inkline {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 // Angle between directions u and v [degrees], 0 to 180.
 double angle_deg(glm::dvec2 u, glm::dvec2 v) {
-  return std::atan2(std::fabs(u.x * v.y - u.y * v.x), glm::dot(u, v)) * 180.0 / kPi;
+  return degrees(std::atan2(std::fabs(u.x * v.y - u.y * v.x), glm::dot(u, v)));
 }
 
 struct Link {

@@ -6,7 +6,7 @@
 #include "core/mesh_geometry.h"
 #include "core/path.h"
 #include "core/segment.h"
-#include "link/link_options.h"
+#include "options/link_options.h"
 #include "raster/id_image.h"
 
 namespace inkline {

@@ -8,7 +8,7 @@
 #include "core/path.h"
 #include "core/segment.h"
 #include "core/stroke.h"
-#include "link/link_options.h"
+#include "options/link_options.h"
 #include "raster/id_image.h"
 
 namespace inkline {

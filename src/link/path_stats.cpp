@@ -3,13 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/math.h"
+
 namespace inkline {
-namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
-}  // namespace
-
 double path_length(const Path& p) {
   double len = 0.0;
   for (size_t i = 1; i < p.points.size(); ++i) len += glm::length(p.points[i] - p.points[i - 1]);
@@ -32,7 +28,7 @@ size_t count_zigzags(const Path& p, const ZigzagOptions& opt) {
   }
   const size_t m = dir.size();
   if (m < 2) return 0;
-  const double max_rad = opt.angle_deg * kPi / 180.0;
+  const double max_rad = radians(opt.angle_deg);
   const bool wrap = p.closed && n > 2;
 
   // Vertex k sits between piece k - 1 (arriving) and piece k (leaving).

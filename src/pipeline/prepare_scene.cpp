@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include <glm/gtc/constants.hpp>
+#include "core/math.h"
+#include "core/tolerances.h"
 
 #include "core/errors.h"
 #include "pipeline/stats.h"
@@ -15,8 +16,8 @@ namespace inkline {
 Camera frame_bounds(const Camera& base, glm::dvec3 lo, glm::dvec3 hi) {
   Camera cam = base;
   const glm::dvec3 centre = (lo + hi) * 0.5;
-  const double radius = std::max(glm::length(hi - lo) * 0.5, 1e-300);
-  const double fovy = glm::radians(cam.fovy_deg);
+  const double radius = std::max(glm::length(hi - lo) * 0.5, tol::kMinBoundsRadius);
+  const double fovy = radians(cam.fovy_deg);
   const double fovx = 2.0 * std::atan(std::tan(fovy / 2.0) * cam.width / cam.height);
   const double half = std::min(fovy, fovx) / 2.0;
   const glm::dvec3 dir = glm::normalize(Camera{}.eye - Camera{}.target);

@@ -1,15 +1,20 @@
 #include "pipeline/render_frame.h"
 
+#include "hatch/hatch_frame.h"
 #include "link/make_paths.h"
 #include "link/path_stats.h"
+#include "silhouette/detect_edges.h"
+#include "stylize/style_frame.h"
 #include "stylize/stylize_paths.h"
+#include "visibility/exact_visibility.h"
+#include "visibility/visible_segments.h"
 
 namespace inkline {
 namespace {
 
 // Visible segments of the feature edges: from the ID reference image (the paper's method;
 // the image is kept for linking's neighbourhood search), or exactly in object space.
-VisibleSegments find_visible(const MeshGeometry& g, IdRenderer& ids, const Camera& cam,
+VisibleSegments find_visible(const MeshGeometry& g, SceneRenderers& renderers, const Camera& cam,
                              const DetectedEdges& detected, const FrameOptions& opt,
                              IdImage& id_image, FrameStats& st) {
   Timer t;
@@ -19,7 +24,7 @@ VisibleSegments find_visible(const MeshGeometry& g, IdRenderer& ids, const Camer
     st.add_ms("visibility", t.ms());
     return v;
   }
-  id_image = ids.render(cam, g, detected.features, opt.id_scale);
+  id_image = renderers.ids().render(cam, detected.features, opt.id_scale);
   st.add_ms("id_image", t.ms());
   t.restart();
   VisibleSegments v = visible_segments(id_image, g, cam, detected.features, opt.visibility);
@@ -50,8 +55,8 @@ void add_counts(FrameStats& st, const MeshGeometry& g, const DetectedEdges& dete
 
 }  // namespace
 
-FrameResult render_frame(const MeshGeometry& g, IdRenderer& ids, const Camera& cam,
-                         const FrameOptions& opt, int frame_number, HatchRenderer* hatch) {
+FrameResult render_frame(const MeshGeometry& g, const Camera& cam, const FrameOptions& opt,
+                         SceneRenderers& renderers, int frame_number) {
   FrameResult out;
   FrameStats& st = out.stats;
   st.frame = frame_number;
@@ -64,7 +69,7 @@ FrameResult render_frame(const MeshGeometry& g, IdRenderer& ids, const Camera& c
   st.add_ms("detect", t.ms());
 
   IdImage id_image;
-  VisibleSegments visible = find_visible(g, ids, cam, detected, opt, id_image, st);
+  VisibleSegments visible = find_visible(g, renderers, cam, detected, opt, id_image, st);
 
   t.restart();  // overlap correction + linking (or the naive chaining)
   const bool has_ids = opt.visibility_mode == VisibilityMode::IdImage;
@@ -73,9 +78,11 @@ FrameResult render_frame(const MeshGeometry& g, IdRenderer& ids, const Camera& c
   st.add_ms("link", t.ms());
 
   t.restart();  // the lines layer: plain pen strokes, or the chosen styles (hybrid §6)
-  Layer lines{"lines", {}};
+  Layer lines = make_layer(LayerKind::Lines, "lines");
+  lines.edges = opt.detect.kinds;
   if (opt.style.enabled) {
-    lines.strokes = stylize_paths(linked.paths, style_frame(g, cam), opt.style);
+    const StyleFrame cues = style_frame(g, cam);
+    lines.strokes = stylize_paths(linked.paths, cues, /*first=*/cues, opt.style);  // a still is its own first frame
     st.add_ms("stylize", t.ms());
   } else {
     lines.strokes = path_strokes(linked.paths, opt.line_width_px, opt.link.smooth_px);
@@ -83,17 +90,17 @@ FrameResult render_frame(const MeshGeometry& g, IdRenderer& ids, const Camera& c
       for (size_t i = 0; i < lines.strokes.size(); ++i) lines.strokes[i].color = path_colour(i);
     st.add_ms("smooth", t.ms());
   }
-  out.frame.layers.push_back(std::move(lines));
+  out.frame.add_layer(std::move(lines));
 
   if (opt.hatch.enabled) {  // hatching (pen-and-ink §3): under the lines, stopping at them
     t.restart();
-    std::unique_ptr<HatchRenderer> own;
-    if (!hatch) hatch = (own = std::make_unique<HatchRenderer>(g, opt.hatch.tone)).get();
-    HatchFrame h = hatch_frame(g, *hatch, cam, out.frame.layers.front().strokes, opt.hatch, st);
+    HatchFrame h = hatch_frame(renderers, cam, opt.light_dir,
+                               out.frame.find(LayerKind::Lines)->strokes, opt.hatch);
+    st.add_ms(h.ms);
     st.add_ms("hatch", t.ms());
     st.add_count("hatch_strokes", double(h.strokes.size()));
     st.add_count("tone_error", h.tone_error);
-    out.frame.layers.insert(out.frame.layers.begin(), std::move(h.layer));
+    out.frame.add_layer(std::move(h.layer));
     out.hatch_strokes = std::move(h.strokes);
   }
 

@@ -2,10 +2,12 @@
 // Per-frame figures written by --stats: milliseconds per stage and counts. Keys are kept in
 // insertion order; a dotted key ("faces_dropped.degenerate") nests in the JSON. Later
 // issues add keys, never rename them.
-#include <chrono>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "core/stage_times.h"
+#include "core/timer.h"
 
 namespace inkline {
 
@@ -15,6 +17,8 @@ struct FrameStats {
   std::vector<std::pair<std::string, double>> counts;
 
   void add_ms(const std::string& key, double v) { ms.emplace_back(key, v); }
+  /// Appends a stage's timings, in their order.
+  void add_ms(const StageTimes& times) { ms.insert(ms.end(), times.begin(), times.end()); }
   void add_count(const std::string& key, double v) { counts.emplace_back(key, v); }
   /// The value of a key, or `fallback` when absent.
   double get_ms(const std::string& key, double fallback = -1) const;
@@ -23,17 +27,5 @@ struct FrameStats {
 
 /// {"frames": [{"frame": 1, "ms": {…}, "counts": {…}}, …]}
 std::string stats_json(const std::vector<FrameStats>& frames);
-
-/// Milliseconds since construction (steady clock).
-class Timer {
- public:
-  double ms() const {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0_).count();
-  }
-  void restart() { t0_ = std::chrono::steady_clock::now(); }
-
- private:
-  std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
-};
 
 }  // namespace inkline

@@ -6,10 +6,10 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "core/errors.h"
+#include "core/math.h"
 #include "core/tolerances.h"
 #include "raster/gl.h"
 #include "raster/gl_context.h"
-#include "raster/shaded_mesh.h"
 
 namespace inkline {
 namespace {
@@ -64,31 +64,30 @@ void main() {
 }  // namespace
 
 glm::dvec2 DirectionImage::vector_at(int x, int y) const {
-  const double a = glm::radians(double(at(x, y)));
+  const double a = radians(double(at(x, y)));
   return {std::cos(a), -std::sin(a)};
 }
 
 struct DirectionRenderer::Impl {
-  std::unique_ptr<ShadedMesh> mesh;
-  GLuint program = 0;
+  explicit Impl(const ShadedMesh& m) : mesh(m), program(kVs, kFs) {}
+  const ShadedMesh& mesh;
+  gl::Program program;
   gl::Framebuffer fbo;
 };
 
-DirectionRenderer::DirectionRenderer(const MeshGeometry& g, double smooth_angle_deg)
-    : impl_(std::make_unique<Impl>()) {
+DirectionRenderer::DirectionRenderer(const ShadedMesh& mesh) {
   shared_gl_context().make_current();
-  impl_->mesh = std::make_unique<ShadedMesh>(g, smooth_angle_deg);
-  impl_->program = gl::make_program(kVs, kFs);
+  impl_ = std::make_unique<Impl>(mesh);
 }
 
 DirectionRenderer::~DirectionRenderer() {
   try {
     shared_gl_context().make_current();
   } catch (...) {
+    (void)impl_.release();  // no context left to free its objects in: leave them
     return;
   }
-  impl_->mesh.reset();
-  glDeleteProgram(impl_->program);
+  impl_.reset();
 }
 
 DirectionImage DirectionRenderer::render(const Camera& cam) {
@@ -99,21 +98,19 @@ DirectionImage DirectionRenderer::render(const Camera& cam) {
   m.fbo.resize(cam.width, cam.height);
   m.fbo.bind();
   gl::set_exact_state();
-  glClearColor(0, 0, 0, 0);
-  glClearDepth(1.0);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  const GLuint p = m.program;
-  glUseProgram(p);
-  const glm::mat4 mvp(cam.view_projection() * glm::translate(glm::dmat4(1.0), m.mesh->origin));
-  const glm::vec3 eye(cam.eye - m.mesh->origin), vd(cam.view_dir());
-  glUniformMatrix4fv(glGetUniformLocation(p, "mvp"), 1, GL_FALSE, glm::value_ptr(mvp));
-  glUniform3fv(glGetUniformLocation(p, "eye"), 1, glm::value_ptr(eye));
-  glUniform3fv(glGetUniformLocation(p, "view_dir"), 1, glm::value_ptr(vd));
-  glUniform1i(glGetUniformLocation(p, "ortho"), cam.orthographic ? 1 : 0);
-  glUniform2f(glGetUniformLocation(p, "size"), float(cam.width), float(cam.height));
-  glUniform1f(glGetUniformLocation(p, "min_projected"), float(tol::kDirectionMinProjected));
-  m.mesh->draw();
-  const std::vector<glm::u8vec4> rgba = read_rgba_top_down(cam.width, cam.height);
+  gl::Framebuffer::clear(glm::vec4(0.0f));
+  const gl::Program& p = m.program;
+  p.use();
+  const glm::mat4 mvp(cam.view_projection() * glm::translate(glm::dmat4(1.0), m.mesh.origin()));
+  const glm::vec3 eye(cam.eye - m.mesh.origin()), vd(cam.view_dir());
+  glUniformMatrix4fv(p.uniform("mvp"), 1, GL_FALSE, glm::value_ptr(mvp));
+  glUniform3fv(p.uniform("eye"), 1, glm::value_ptr(eye));
+  glUniform3fv(p.uniform("view_dir"), 1, glm::value_ptr(vd));
+  glUniform1i(p.uniform("ortho"), cam.orthographic ? 1 : 0);
+  glUniform2f(p.uniform("size"), float(cam.width), float(cam.height));
+  glUniform1f(p.uniform("min_projected"), float(tol::kDirectionMinProjected));
+  m.mesh.draw();
+  const std::vector<glm::u8vec4> rgba = gl::read_rgba_top_down(cam.width, cam.height);
   gl::check("drawing the direction image");
 
   DirectionImage img;

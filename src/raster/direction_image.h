@@ -9,7 +9,7 @@
 #include <glm/glm.hpp>
 
 #include "core/camera.h"
-#include "core/mesh_geometry.h"
+#include "raster/shaded_mesh.h"
 
 namespace inkline {
 
@@ -23,11 +23,11 @@ struct DirectionImage {
   glm::dvec2 vector_at(int x, int y) const;
 };
 
-/// Draws direction images of one MeshGeometry (uploaded once) with the process-wide context.
+/// Draws direction images of one ShadedMesh (its smooth normals) with the process-wide
+/// context. The mesh must outlive the renderer.
 class DirectionRenderer {
  public:
-  /// smooth_angle_deg: faces within this dihedral angle share smooth vertex normals.
-  explicit DirectionRenderer(const MeshGeometry& g, double smooth_angle_deg = 60.0);
+  explicit DirectionRenderer(const ShadedMesh& mesh);
   ~DirectionRenderer();
   DirectionRenderer(const DirectionRenderer&) = delete;
   DirectionRenderer& operator=(const DirectionRenderer&) = delete;

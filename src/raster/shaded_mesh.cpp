@@ -4,6 +4,10 @@
 #include <cmath>
 #include <vector>
 
+#include "core/math.h"
+#include "raster/gl.h"
+#include "raster/gl_context.h"
+
 namespace inkline {
 
 std::vector<glm::vec3> corner_normals(const MeshGeometry& g, double smooth_angle_deg) {
@@ -23,7 +27,7 @@ std::vector<glm::vec3> corner_normals(const MeshGeometry& g, double smooth_angle
     area[fi] = 0.5 * glm::length(glm::cross(g.positions[f[1]] - g.positions[f[0]],
                                             g.positions[f[2]] - g.positions[f[0]]));
   }
-  const double min_cos = std::cos(smooth_angle_deg * M_PI / 180.0);
+  const double min_cos = std::cos(radians(smooth_angle_deg));
   std::vector<glm::vec3> out(nf * 3);
   for (size_t fi = 0; fi < nf; ++fi) {
     const glm::dvec3 nf_ = g.face_normals[fi];
@@ -42,22 +46,23 @@ std::vector<glm::vec3> corner_normals(const MeshGeometry& g, double smooth_angle
 }
 
 ShadedMesh::ShadedMesh(const MeshGeometry& g, double smooth_angle_deg) {
-  origin = (g.bbox_min + g.bbox_max) * 0.5;
-  radius = 0.5 * glm::length(g.bbox_max - g.bbox_min);
+  shared_gl_context().make_current();
+  origin_ = (g.bbox_min + g.bbox_max) * 0.5;
+  radius_ = 0.5 * glm::length(g.bbox_max - g.bbox_min);
   const std::vector<glm::vec3> normals = corner_normals(g, smooth_angle_deg);
   std::vector<float> data;
   data.reserve(g.n_faces() * 18);
   for (size_t fi = 0; fi < g.n_faces(); ++fi)
     for (int k = 0; k < 3; ++k) {
-      const glm::dvec3 p = g.positions[g.faces[fi][k]] - origin;
+      const glm::dvec3 p = g.positions[g.faces[fi][k]] - origin_;
       const glm::vec3 n = normals[fi * 3 + k];
       data.insert(data.end(), {float(p.x), float(p.y), float(p.z), n.x, n.y, n.z});
     }
-  n_vertices = GLsizei(g.n_faces() * 3);
-  glGenVertexArrays(1, &vao);
-  glBindVertexArray(vao);
-  glGenBuffers(1, &buffer);
-  glBindBuffer(GL_ARRAY_BUFFER, buffer);
+  n_vertices_ = GLsizei(g.n_faces() * 3);
+  glGenVertexArrays(1, &vao_);
+  glBindVertexArray(vao_);
+  glGenBuffers(1, &buffer_);
+  glBindBuffer(GL_ARRAY_BUFFER, buffer_);
   glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(float)), data.data(), GL_STATIC_DRAW);
   glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
   glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
@@ -69,24 +74,19 @@ ShadedMesh::ShadedMesh(const MeshGeometry& g, double smooth_angle_deg) {
 }
 
 ShadedMesh::~ShadedMesh() {
-  glDeleteBuffers(1, &buffer);
-  glDeleteVertexArrays(1, &vao);
+  try {
+    shared_gl_context().make_current();
+  } catch (...) {
+    return;  // no context left to free the buffer in: leave it
+  }
+  glDeleteBuffers(1, &buffer_);
+  glDeleteVertexArrays(1, &vao_);
 }
 
 void ShadedMesh::draw() const {
-  glBindVertexArray(vao);
-  glDrawArrays(GL_TRIANGLES, 0, n_vertices);
+  glBindVertexArray(vao_);
+  glDrawArrays(GL_TRIANGLES, 0, n_vertices_);
   glBindVertexArray(0);
-}
-
-std::vector<glm::u8vec4> read_rgba_top_down(int width, int height) {
-  std::vector<glm::u8vec4> bottom_up(size_t(width) * size_t(height)), out(bottom_up.size());
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, bottom_up.data());
-  for (int y = 0; y < height; ++y)
-    std::copy_n(bottom_up.begin() + ptrdiff_t(size_t(height - 1 - y) * size_t(width)), width,
-                out.begin() + ptrdiff_t(size_t(y) * size_t(width)));
-  return out;
 }
 
 }  // namespace inkline

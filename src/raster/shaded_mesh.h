@@ -1,13 +1,11 @@
 #pragma once
-// A MeshGeometry uploaded for shading passes (tone, direction, shadow map): one vertex per
-// face corner, with crease-aware smooth normals. Used by tone_image.cpp and
-// direction_image.cpp only; GL stays inside src/raster/.
+// A MeshGeometry uploaded once for the shading passes (tone, direction, shadow map), which
+// all draw from it: one vertex per face corner, with crease-aware smooth normals.
 #include <cstddef>
 
 #include <glm/glm.hpp>
 
 #include "core/mesh_geometry.h"
-#include "raster/gl.h"
 
 namespace inkline {
 
@@ -16,21 +14,24 @@ namespace inkline {
 /// creases stay sharp). Unit length; a face's own normal where the mean vanishes.
 std::vector<glm::vec3> corner_normals(const MeshGeometry& g, double smooth_angle_deg);
 
-/// Vertex array with attribute 0 = position (relative to `origin`), 1 = corner normal.
-struct ShadedMesh {
-  GLuint vao = 0, buffer = 0;
-  GLsizei n_vertices = 0;
-  glm::dvec3 origin{0.0};  // bounding-box centre; positions are uploaded relative to it
-  double radius = 0.0;     // half the bounding-box diagonal [world units]
-
-  ShadedMesh(const MeshGeometry& g, double smooth_angle_deg);  // current context
+/// A vertex array in the process-wide context with attribute 0 = position (relative to
+/// `origin`), 1 = corner normal.
+class ShadedMesh {
+ public:
+  ShadedMesh(const MeshGeometry& g, double smooth_angle_deg);
   ~ShadedMesh();
   ShadedMesh(const ShadedMesh&) = delete;
   ShadedMesh& operator=(const ShadedMesh&) = delete;
-  void draw() const;
-};
 
-/// Reads the bound framebuffer's RGBA8 colour into image-space rows (row 0 at the top).
-std::vector<glm::u8vec4> read_rgba_top_down(int width, int height);
+  void draw() const;  // all its triangles, with the bound program
+  glm::dvec3 origin() const { return origin_; }  // bounding-box centre [world]
+  double radius() const { return radius_; }      // half the bounding-box diagonal [world units]
+
+ private:
+  unsigned vao_ = 0, buffer_ = 0;  // GLuint
+  int n_vertices_ = 0;
+  glm::dvec3 origin_{0.0};
+  double radius_ = 0.0;
+};
 
 }  // namespace inkline

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/math.h"
+
 namespace inkline {
 void mark_segment(SilhouetteImage& img, glm::dvec2 a, glm::dvec2 b) {
   if (!std::isfinite(a.x) || !std::isfinite(a.y) || !std::isfinite(b.x) || !std::isfinite(b.y)) return;
@@ -22,7 +24,7 @@ std::vector<glm::dvec2> stroke_polyline(const Stroke& s, int pieces) {
       const glm::dvec2 p0 = s.points[i], p1 = s.points[i + 1], p2 = s.points[i + 2], p3 = s.points[i + 3];
       for (int k = 1; k <= pieces; ++k) {
         const double t = double(k) / pieces, u = 1.0 - t;
-        out.push_back(u * u * u * p0 + 3.0 * u * u * t * p1 + 3.0 * u * t * t * p2 + t * t * t * p3);
+        out.push_back(cubic_point(p0, p1, p2, p3, t));
       }
     }
   } else {

@@ -10,6 +10,7 @@
 #include <glm/glm.hpp>
 
 #include "core/stroke.h"
+#include "core/tolerances.h"
 
 namespace inkline {
 
@@ -35,18 +36,14 @@ void mark_segment(SilhouetteImage& img, glm::dvec2 a, glm::dvec2 b);
 
 /// A stroke's centreline as a polyline: cubic Béziers flattened into `pieces` chords each;
 /// closed strokes repeat their first point at the end.
-std::vector<glm::dvec2> stroke_polyline(const Stroke& s, int pieces = 16);
+std::vector<glm::dvec2> stroke_polyline(const Stroke& s, int pieces = tol::kFlattenCubicChords);
 
 /// The silhouette image of the given line strokes (their centrelines), width × height px.
 SilhouetteImage silhouette_image(const std::vector<Stroke>& lines, int width, int height);
 
-namespace detail {
-constexpr double kBoundaryEps = 1e-9;  // [output px], boundary slack of the supercover
-}
-
 template <class F>
 bool for_each_supercover_pixel(glm::dvec2 a, glm::dvec2 b, int width, int height, F&& f) {
-  using detail::kBoundaryEps;
+  constexpr double kBoundaryEps = tol::kSupercoverSlackPx;
   if (a.x > b.x) std::swap(a, b);
   const int i0 = std::max(int(std::floor(a.x - kBoundaryEps)), -1);
   const int i1 = std::min(int(std::floor(b.x + kBoundaryEps)), width);

@@ -10,7 +10,6 @@
 #include "core/tolerances.h"
 #include "raster/gl.h"
 #include "raster/gl_context.h"
-#include "raster/shaded_mesh.h"
 
 namespace inkline {
 namespace {
@@ -54,6 +53,8 @@ uniform int shadows;
 uniform sampler2D shadow_map;
 uniform float bias_const;
 uniform float bias_slope;
+uniform float min_cos_light;  // the slope term's n·l is held above this
+uniform float max_tan_light;  // and its tan(angle) below this
 out vec4 color;
 void main() {
   vec3 nn = normalize(n);
@@ -64,8 +65,8 @@ void main() {
   if (shadows == 1 && ndl > 0.0) {
     vec3 s = light_clip.xyz / light_clip.w * 0.5 + 0.5;
     if (all(greaterThanEqual(s, vec3(0.0))) && all(lessThanEqual(s, vec3(1.0)))) {
-      float tan_t = sqrt(max(1.0 - ndl * ndl, 0.0)) / max(ndl, 1e-3);
-      float bias = bias_const + bias_slope * min(tan_t, 10.0);
+      float tan_t = sqrt(max(1.0 - ndl * ndl, 0.0)) / max(ndl, min_cos_light);
+      float bias = bias_const + bias_slope * min(tan_t, max_tan_light);
       if (s.z - bias > texture(shadow_map, s.xy).r) lit = 0.0;
     }
   }
@@ -77,39 +78,21 @@ void main() {
 }  // namespace
 
 struct ToneRenderer::Impl {
+  Impl(const ShadedMesh& m, const ToneOptions& o)
+      : opt(o), mesh(m), shadow_program(kShadowVs, kShadowFs), tone_program(kToneVs, kToneFs),
+        shadow_map(std::clamp(o.shadow_map_px, 1, shared_gl_context().max_size())) {
+    opt.shadow_map_px = shadow_map.side();
+  }
   ToneOptions opt;
-  std::unique_ptr<ShadedMesh> mesh;
-  GLuint shadow_program = 0, tone_program = 0;
-  GLuint shadow_fbo = 0, shadow_tex = 0;
+  const ShadedMesh& mesh;
+  gl::Program shadow_program, tone_program;
+  gl::DepthTexture shadow_map;
   gl::Framebuffer fbo;
 };
 
-ToneRenderer::ToneRenderer(const MeshGeometry& g, const ToneOptions& opt)
-    : impl_(std::make_unique<Impl>()) {
+ToneRenderer::ToneRenderer(const ShadedMesh& mesh, const ToneOptions& opt) {
   shared_gl_context().make_current();
-  Impl& m = *impl_;
-  m.opt = opt;
-  m.mesh = std::make_unique<ShadedMesh>(g, opt.smooth_angle_deg);
-  m.shadow_program = gl::make_program(kShadowVs, kShadowFs);
-  m.tone_program = gl::make_program(kToneVs, kToneFs);
-
-  const int side = std::clamp(opt.shadow_map_px, 1, shared_gl_context().max_size());
-  glGenTextures(1, &m.shadow_tex);
-  glBindTexture(GL_TEXTURE_2D, m.shadow_tex);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT32F, side, side, 0, GL_DEPTH_COMPONENT,
-               GL_FLOAT, nullptr);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  glGenFramebuffers(1, &m.shadow_fbo);
-  glBindFramebuffer(GL_FRAMEBUFFER, m.shadow_fbo);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, m.shadow_tex, 0);
-  glDrawBuffer(GL_NONE);
-  glReadBuffer(GL_NONE);
-  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-    throw InternalError("inkline: shadow-map framebuffer is incomplete");
-  m.opt.shadow_map_px = side;
+  impl_ = std::make_unique<Impl>(mesh, opt);
   gl::check("making the tone renderer");
 }
 
@@ -117,14 +100,10 @@ ToneRenderer::~ToneRenderer() {
   try {
     shared_gl_context().make_current();
   } catch (...) {
+    (void)impl_.release();  // no context left to free its objects in: leave them
     return;
   }
-  Impl& m = *impl_;
-  m.mesh.reset();
-  glDeleteFramebuffers(1, &m.shadow_fbo);
-  glDeleteTextures(1, &m.shadow_tex);
-  glDeleteProgram(m.shadow_program);
-  glDeleteProgram(m.tone_program);
+  impl_.reset();
 }
 
 ToneImage ToneRenderer::render(const Camera& cam, glm::dvec3 light_dir) {
@@ -134,7 +113,7 @@ ToneImage ToneRenderer::render(const Camera& cam, glm::dvec3 light_dir) {
   gl::check_size("tone image", cam.width, cam.height);
   const double light_len = glm::length(light_dir);
   const glm::dvec3 l = light_len > 0.0 ? light_dir / light_len : glm::dvec3(0.0);
-  const glm::dmat4 to_world = glm::translate(glm::dmat4(1.0), m.mesh->origin);
+  const glm::dmat4 to_world = glm::translate(glm::dmat4(1.0), m.mesh.origin());
 
   gl::set_exact_state();
 
@@ -143,50 +122,45 @@ ToneImage ToneRenderer::render(const Camera& cam, glm::dvec3 light_dir) {
   const bool shadows = m.opt.shadows && light_len > 0.0;
   glm::dmat4 light_mvp(1.0);
   if (shadows) {
-    const double r = std::max(m.mesh->radius, 1e-12) * tol::kDepthRangeMargin;
+    const double r = std::max(m.mesh.radius(), tol::kMinShadowBoxRadius) * tol::kDepthRangeMargin;
     const glm::dvec3 up = std::abs(l.z) < 0.9 ? glm::dvec3(0, 0, 1) : glm::dvec3(1, 0, 0);
     light_mvp = glm::ortho(-r, r, -r, r, 0.0, 4.0 * r) * glm::lookAt(l * (2.0 * r), glm::dvec3(0.0), up);
-    const int side = m.opt.shadow_map_px;
-    glBindFramebuffer(GL_FRAMEBUFFER, m.shadow_fbo);
-    glViewport(0, 0, side, side);
-    glClearDepth(1.0);
-    glClear(GL_DEPTH_BUFFER_BIT);
+    m.shadow_map.bind_and_clear();
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(tol::kShadowOffsetFactor, tol::kShadowOffsetUnits);
-    glUseProgram(m.shadow_program);
+    m.shadow_program.use();
     const glm::mat4 f(light_mvp);
-    glUniformMatrix4fv(glGetUniformLocation(m.shadow_program, "mvp"), 1, GL_FALSE, glm::value_ptr(f));
-    m.mesh->draw();
+    glUniformMatrix4fv(m.shadow_program.uniform("mvp"), 1, GL_FALSE, glm::value_ptr(f));
+    m.mesh.draw();
     glDisable(GL_POLYGON_OFFSET_FILL);
   }
 
   // Tone pass at the output resolution; alpha 0 marks the background.
   m.fbo.resize(cam.width, cam.height);
   m.fbo.bind();
-  glClearColor(1, 1, 1, 0);
-  glClearDepth(1.0);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  const GLuint p = m.tone_program;
-  glUseProgram(p);
+  gl::Framebuffer::clear(glm::vec4(1.0f, 1.0f, 1.0f, 0.0f));
+  const gl::Program& p = m.tone_program;
+  p.use();
   const glm::mat4 mvp(cam.view_projection() * to_world), lmvp(light_mvp);
-  glUniformMatrix4fv(glGetUniformLocation(p, "mvp"), 1, GL_FALSE, glm::value_ptr(mvp));
-  glUniformMatrix4fv(glGetUniformLocation(p, "light_mvp"), 1, GL_FALSE, glm::value_ptr(lmvp));
-  const glm::vec3 eye(cam.eye - m.mesh->origin), vd(cam.view_dir()), lf(l);
-  glUniform3fv(glGetUniformLocation(p, "eye"), 1, glm::value_ptr(eye));
-  glUniform3fv(glGetUniformLocation(p, "view_dir"), 1, glm::value_ptr(vd));
-  glUniform1i(glGetUniformLocation(p, "ortho"), cam.orthographic ? 1 : 0);
-  glUniform3fv(glGetUniformLocation(p, "light"), 1, glm::value_ptr(lf));
-  glUniform1f(glGetUniformLocation(p, "ambient"), float(m.opt.ambient));
-  glUniform1i(glGetUniformLocation(p, "shadows"), shadows ? 1 : 0);
+  glUniformMatrix4fv(p.uniform("mvp"), 1, GL_FALSE, glm::value_ptr(mvp));
+  glUniformMatrix4fv(p.uniform("light_mvp"), 1, GL_FALSE, glm::value_ptr(lmvp));
+  const glm::vec3 eye(cam.eye - m.mesh.origin()), vd(cam.view_dir()), lf(l);
+  glUniform3fv(p.uniform("eye"), 1, glm::value_ptr(eye));
+  glUniform3fv(p.uniform("view_dir"), 1, glm::value_ptr(vd));
+  glUniform1i(p.uniform("ortho"), cam.orthographic ? 1 : 0);
+  glUniform3fv(p.uniform("light"), 1, glm::value_ptr(lf));
+  glUniform1f(p.uniform("ambient"), float(m.opt.ambient));
+  glUniform1i(p.uniform("shadows"), shadows ? 1 : 0);
   // One shadow-map texel, in the map's [0, 1] depth units (its depth range is 4r, its width 2r).
   const double texel_depth = 0.5 / m.opt.shadow_map_px;
-  glUniform1f(glGetUniformLocation(p, "bias_const"), float(tol::kShadowBiasTexels * texel_depth));
-  glUniform1f(glGetUniformLocation(p, "bias_slope"), float(tol::kShadowBiasSlopeTexels * texel_depth));
-  glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D, m.shadow_tex);
-  glUniform1i(glGetUniformLocation(p, "shadow_map"), 0);
-  m.mesh->draw();
-  const std::vector<glm::u8vec4> rgba = read_rgba_top_down(cam.width, cam.height);
+  glUniform1f(p.uniform("bias_const"), float(tol::kShadowBiasTexels * texel_depth));
+  glUniform1f(p.uniform("bias_slope"), float(tol::kShadowBiasSlopeTexels * texel_depth));
+  glUniform1f(p.uniform("min_cos_light"), float(tol::kShadowMinCosLight));
+  glUniform1f(p.uniform("max_tan_light"), float(tol::kShadowMaxTanLight));
+  m.shadow_map.bind_texture(0);
+  glUniform1i(p.uniform("shadow_map"), 0);
+  m.mesh.draw();
+  const std::vector<glm::u8vec4> rgba = gl::read_rgba_top_down(cam.width, cam.height);
   gl::check("drawing the tone image");
 
   ToneImage img;

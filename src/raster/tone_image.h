@@ -9,19 +9,10 @@
 #include <glm/glm.hpp>
 
 #include "core/camera.h"
-#include "core/mesh_geometry.h"
+#include "options/hatch_options.h"
+#include "raster/shaded_mesh.h"
 
 namespace inkline {
-
-struct ToneOptions {
-  /// Tone = 255 · (ambient + (1 − ambient) · max(0, n·l) · lit): the paper's "rendering the
-  /// models" with a plain Lambert term; 0 gives black shadows.
-  double ambient = 0.0;          // [0, 1]
-  bool shadows = true;           // cast shadows (shadow map)
-  int shadow_map_px = 2048;      // side of the square shadow map [px]
-  /// Faces within this dihedral angle share smooth vertex normals; sharper edges stay creased.
-  double smooth_angle_deg = 60.0;
-};
 
 struct ToneImage {
   int width = 0, height = 0;       // [output px]
@@ -34,11 +25,11 @@ struct ToneImage {
   }
 };
 
-/// Draws tone images of one MeshGeometry (uploaded once, at construction) with the
-/// process-wide OSMesa context.
+/// Draws tone images of one ShadedMesh with the process-wide OSMesa context; holds the
+/// shadow map and the programs. The mesh must outlive the renderer.
 class ToneRenderer {
  public:
-  ToneRenderer(const MeshGeometry& g, const ToneOptions& opt = {});
+  ToneRenderer(const ShadedMesh& mesh, const ToneOptions& opt = {});
   ~ToneRenderer();
   ToneRenderer(const ToneRenderer&) = delete;
   ToneRenderer& operator=(const ToneRenderer&) = delete;

@@ -2,7 +2,7 @@
 // From loaded OpenMesh meshes to the plain world-space MeshGeometry the stages consume.
 #include <glm/glm.hpp>
 
-#include "core/mesh.h"
+#include "scene/mesh.h"
 #include "core/mesh_geometry.h"
 
 namespace inkline {

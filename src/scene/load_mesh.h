@@ -1,7 +1,7 @@
 #pragma once
 #include <string>
 
-#include "core/mesh.h"
+#include "scene/mesh.h"
 
 namespace inkline {
 

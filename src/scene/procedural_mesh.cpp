@@ -1,5 +1,7 @@
 #include "scene/procedural_mesh.h"
 
+#include "core/math.h"
+
 #include <cmath>
 #include <vector>
 
@@ -36,9 +38,9 @@ Mesh make_uv_sphere(double radius, int segments, int rings) {
   const VH south = m.add_vertex(P(0, 0, -radius));
   std::vector<VH> grid;  // rings - 1 latitude circles of `segments` vertices
   for (int j = 1; j < rings; ++j) {
-    const double theta = M_PI * j / rings - M_PI / 2;  // latitude
+    const double theta = kPi * j / rings - kPi / 2;  // latitude
     for (int i = 0; i < segments; ++i) {
-      const double phi = 2 * M_PI * i / segments;
+      const double phi = 2 * kPi * i / segments;
       grid.push_back(m.add_vertex(P(radius * std::cos(theta) * std::cos(phi),
                                     radius * std::cos(theta) * std::sin(phi),
                                     radius * std::sin(theta))));
@@ -59,9 +61,9 @@ Mesh make_torus(double R, double r, int segments, int tube_segments) {
   Mesh m;
   std::vector<VH> v;
   for (int i = 0; i < segments; ++i) {
-    const double u = 2 * M_PI * i / segments;
+    const double u = 2 * kPi * i / segments;
     for (int j = 0; j < tube_segments; ++j) {
-      const double w = 2 * M_PI * j / tube_segments;
+      const double w = 2 * kPi * j / tube_segments;
       v.push_back(m.add_vertex(P((R + r * std::cos(w)) * std::cos(u),
                                  (R + r * std::cos(w)) * std::sin(u), r * std::sin(w))));
     }

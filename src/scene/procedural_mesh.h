@@ -1,7 +1,7 @@
 #pragma once
 // Meshes built in code, for tests, benchmarks and scenes (<mesh procedural="…">): their
 // outlines are known analytically. All are closed and outward-oriented except the plane.
-#include "core/mesh.h"
+#include "scene/mesh.h"
 
 namespace inkline {
 

@@ -1,17 +1,16 @@
 #pragma once
 // A scene: what to draw and how, as read from a scene file (docs/scene-format.md) or made
-// from a bare mesh file plus command-line options.
+// from a bare mesh file, with the command line's settings laid over it (scene/settings.h).
+// Plain data; the stages see only the FrameOptions it holds.
 #include <map>
-#include <optional>
 #include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
 
 #include "core/camera.h"
-#include "core/edge_kind.h"
-#include "link/link_options.h"
-#include "stylize/style.h"
+#include "options/frame_options.h"
+#include "options/style.h"
 
 namespace inkline {
 
@@ -36,25 +35,20 @@ inline SceneMesh fitted_mesh(std::string file) {
   return m;
 }
 
-struct LineOptions {
-  EdgeKind kinds = EdgeKind::All;  // which kinds are drawn
-  double crease_angle_deg = 60.0;  // dihedral angle above which an edge is a crease
-  StyleChoice style;               // <lines style silhouette-style …>: every mesh
-};
-
+/// Where a scene's frames are written. Each pattern's extension (.svg, .pdf, .png) picks the
+/// format; a run of '#' is the zero-padded frame number.
 struct OutputOptions {
-  std::vector<std::string> patterns;  // e.g. "out/frame-####.svg"; format from extension
-};
-
-/// <hatch …>: pen-and-ink hatching (docs/scene-format.md); unset fields keep HatchOptions'
-/// defaults, and the command line's --hatch* flags override these.
-struct SceneHatch {
-  bool enabled = false;                  // enabled="true"
-  std::optional<double> density;         // [1], > 0 and ≤ 100
-  std::optional<double> min_length_px;   // min-length [px], 0 … 1000
-  std::optional<int> steps;              // 1 px steps each way, 1 … 10000
-  std::optional<double> tolerance;       // [tone levels], > 0 and ≤ 255
-  std::optional<double> wiggle_px;       // wiggle [px], 0 … 1000
+  std::string name;                          // <output name>: one file name.FORMAT per format
+  std::vector<std::string> formats{"svg"};   // <output formats>, with name
+  std::vector<std::string> files;            // <file pattern>…, in order
+  /// name.FORMAT for each format (when there is a name), then files.
+  std::vector<std::string> patterns() const {
+    std::vector<std::string> out;
+    if (!name.empty())
+      for (const std::string& f : formats) out.push_back(name + "." + f);
+    out.insert(out.end(), files.begin(), files.end());
+    return out;
+  }
 };
 
 struct Scene {
@@ -62,13 +56,13 @@ struct Scene {
   std::vector<SceneMesh> meshes;
   Camera camera;                      // its width/height are the output size [px]
   bool camera_given = false;          // false: frame the fitted meshes automatically
-  glm::dvec3 light_dir{-1.0, -2.0, 2.0};  // towards the infinite light (world): upper left of the default eye
-  LineOptions lines;
-  LinkOptions link;                   // <link>: overlap correction, linking, smoothing
-  double id_scale = 1.0;              // ID-image resolution / output resolution
-  OutputOptions output;
+  /// The stages' settings: <lines>, <link>, <hatch>, <light>, <output id-scale>, and the
+  /// command line's. frame.style is made from the style choices below (resolve_styles).
+  FrameOptions frame;
+  StyleChoice line_styles;            // <lines style silhouette-style …>: every mesh
   std::map<std::string, KindStyles> styles;  // <style name=…> definitions
-  SceneHatch hatch;                   // <hatch>
+  std::string style_preset;           // --style: this preset for every mesh and kind
+  OutputOptions output;
 };
 
 }  // namespace inkline

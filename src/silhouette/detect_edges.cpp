@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include <glm/gtc/constants.hpp>
+#include "core/math.h"
 
 namespace inkline {
 
@@ -12,7 +12,7 @@ DetectedEdges detect_edges(const MeshGeometry& g, const Camera& cam, const Detec
   for (size_t f = 0; f < g.n_faces(); ++f)
     front[f] = is_front_facing(cam, g.face_normals[f], g.positions[g.faces[f][0]]);
 
-  const double crease_cos = std::cos(opt.crease_angle_deg * glm::pi<double>() / 180.0);
+  const double crease_cos = std::cos(radians(opt.crease_angle_deg));
   DetectedEdges out;
   for (size_t i = 0; i < g.n_edges(); ++i) {
     const MeshEdge& e = g.edges[i];

@@ -6,13 +6,9 @@
 #include "core/edge_kind.h"
 #include "core/feature_edge.h"
 #include "core/mesh_geometry.h"
+#include "options/detect_options.h"
 
 namespace inkline {
-
-struct DetectOptions {
-  EdgeKind kinds = EdgeKind::All;  // kinds returned as features (all kinds are counted)
-  double crease_angle_deg = 60.0;  // normals differing by more than this make a crease
-};
 
 struct DetectedEdges {
   std::vector<FeatureEdge> features;  // the edges of the selected kinds, by edge index

@@ -20,8 +20,6 @@ using Polygon = CGAL::Polygon_2<K>;
 using PolygonWithHoles = CGAL::Polygon_with_holes_2<K>;
 using PolygonSet = CGAL::Polygon_set_2<K>;
 
-/// Deepest recursion of the split-in-halves step (2^depth pieces at most).
-constexpr int kMaxSplitDepth = 12;
 
 void push_unique(std::vector<glm::dvec2>& out, glm::dvec2 p) {
   if (out.empty() || glm::length(out.back() - p) >= tol::kSamePointPx) out.push_back(p);
@@ -68,7 +66,7 @@ void clean_range(const std::vector<glm::dvec2>& left, const std::vector<glm::dve
 
   bool holes = false;
   for (const auto& p : pieces) holes = holes || p.number_of_holes() > 0;
-  if (holes && last - first >= 2 && depth < kMaxSplitDepth) {
+  if (holes && last - first >= 2 && depth < tol::kCleanMaxSplitDepth) {
     const size_t mid = (first + last) / 2;  // halves share the middle rib
     clean_range(left, right, first, mid, depth + 1, out);
     clean_range(left, right, mid, last, depth + 1, out);

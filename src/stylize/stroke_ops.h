@@ -5,7 +5,7 @@
 
 #include <glm/glm.hpp>
 
-#include "stylize/style.h"
+#include "options/style.h"
 
 namespace inkline {
 

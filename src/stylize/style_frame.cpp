@@ -23,7 +23,7 @@ StyleFrame style_frame(const MeshGeometry& g, const Camera& cam) {
 
   constexpr double kInf = std::numeric_limits<double>::infinity();
   std::vector<glm::dvec3> lo(n_meshes, glm::dvec3(kInf)), hi(n_meshes, glm::dvec3(-kInf));
-  out.meshes.assign(n_meshes, MeshCue{kInf, -kInf, 0.0, 0.0});
+  out.meshes.assign(n_meshes, MeshCue{kInf, -kInf, 0.0});
   const glm::dmat4 vp = cam.view_projection();
   for (size_t v = 0; v < g.positions.size(); ++v) {
     const uint32_t m = vertex_mesh[v];
@@ -44,13 +44,12 @@ StyleFrame style_frame(const MeshGeometry& g, const Camera& cam) {
     if (c.z_min > c.z_max) c.z_min = c.z_max = 0.0;  // nothing in front of the eye
     if (lo[m].x > hi[m].x) continue;
     const glm::dvec3 origin = (lo[m] + hi[m]) * 0.5;
-    const double step = std::max(glm::length(hi[m] - lo[m]), 1.0) * 1e-2;  // [world units]
+    const double step = std::max(glm::length(hi[m] - lo[m]), 1.0) * tol::kCueStepFraction;  // [world units]
     const glm::dvec4 a = vp * glm::dvec4(origin, 1.0), b = vp * glm::dvec4(origin + right * step, 1.0);
     if (a.w <= tol::kMinClipW || b.w <= tol::kMinClipW) continue;
     const glm::dvec3 pa = clip_to_image(a, cam.width, cam.height);
     const glm::dvec3 pb = clip_to_image(b, cam.width, cam.height);
     c.px_per_unit = glm::length(glm::dvec2(pb) - glm::dvec2(pa)) / step;
-    c.px_per_unit_initial = c.px_per_unit;
   }
   return out;
 }

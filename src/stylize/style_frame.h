@@ -14,9 +14,6 @@ struct MeshCue {
   /// D: screen length per object-space length at the mesh origin [output px / world unit]
   /// (the origin is the centre of the mesh's bounding box in world space).
   double px_per_unit = 0.0;
-  /// D_i, the value when the mesh was first drawn; for a single frame the same as
-  /// px_per_unit (distance cue 1). A sequence driver sets it from its first frame.
-  double px_per_unit_initial = 0.0;
 };
 
 /// Per-frame input of stylize_paths(), indexed by Path::mesh; a mesh missing here gets no cue.
@@ -24,8 +21,7 @@ struct StyleFrame {
   std::vector<MeshCue> meshes;
 };
 
-/// The cues of every mesh of g seen by cam (near/far set), with px_per_unit_initial =
-/// px_per_unit.
+/// The cues of every mesh of g seen by cam (near/far set).
 StyleFrame style_frame(const MeshGeometry& g, const Camera& cam);
 
 }  // namespace inkline

@@ -2,27 +2,18 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
+#include "core/math.h"
+#include "core/random.h"
+#include "core/tolerances.h"
 #include "stylize/clean_outline.h"
 #include "stylize/stroke_ops.h"
 
 namespace inkline {
 namespace {
 
-/// Quantum of the stroke seed's first point [output px]: points this close seed alike.
-constexpr double kSeedQuantumPx = 1.0 / 64.0;
 /// Fewest vertices of an extension taper (a round cap needs a few).
 constexpr int kMinExtensionVertices = 4;
-
-uint64_t splitmix64(uint64_t& state) {
-  uint64_t z = (state += 0x9e3779b97f4a7c15ull);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-  return z ^ (z >> 31);
-}
-
-double uniform01(uint64_t& state) { return double(splitmix64(state) >> 11) * 0x1.0p-53; }
 
 double lerp_periodic(const std::vector<double>& v, double x) {  // x in samples
   const double n = double(v.size());
@@ -94,15 +85,15 @@ std::vector<size_t> split_bands(std::vector<glm::dvec2>& p, std::vector<A>& attr
 }  // namespace
 
 uint64_t stroke_seed(glm::dvec2 p) {
-  uint64_t state = uint64_t(std::llround(p.x / kSeedQuantumPx)) * 0x100000001b3ull ^
-                   uint64_t(std::llround(p.y / kSeedQuantumPx));
-  splitmix64(state);
-  return splitmix64(state);
+  SplitMix64 rng(uint64_t(std::llround(p.x / tol::kSeedQuantumPx)) * 0x100000001b3ull ^
+                 uint64_t(std::llround(p.y / tol::kSeedQuantumPx)));
+  rng.next();
+  return rng.next();
 }
 
 glm::dvec2 wiggle_at(const Style& style, uint64_t seed, double s, double period_px) {
-  uint64_t state = seed;
-  const double phase0 = uniform01(state);  // a stroke's own place in the pattern
+  SplitMix64 rng(seed);
+  const double phase0 = rng.uniform01();  // a stroke's own place in the pattern
   const double phi = s / period_px + phase0;
   if (!style.wiggle_pattern.empty()) {
     std::vector<double> d, w;
@@ -115,18 +106,18 @@ glm::dvec2 wiggle_at(const Style& style, uint64_t seed, double s, double period_
   // Three harmonics with seeded amplitudes and phases, normalized so that |d|, |w| <= 1.
   glm::dvec2 sum(0.0), norm(0.0);
   for (int k = 1; k <= 3; ++k) {
-    const double ad = (0.4 + 0.6 * uniform01(state)) / k, aw = (0.4 + 0.6 * uniform01(state)) / k;
-    const double pd = 2.0 * std::numbers::pi * uniform01(state);
-    const double pw = 2.0 * std::numbers::pi * uniform01(state);
-    const double arg = 2.0 * std::numbers::pi * k * phi;
+    const double ad = (0.4 + 0.6 * rng.uniform01()) / k, aw = (0.4 + 0.6 * rng.uniform01()) / k;
+    const double pd = 2.0 * kPi * rng.uniform01();
+    const double pw = 2.0 * kPi * rng.uniform01();
+    const double arg = 2.0 * kPi * k * phi;
     sum += glm::dvec2(ad * std::sin(arg + pd), aw * std::sin(arg + pw));
     norm += glm::dvec2(ad, aw);
   }
   return sum / norm;
 }
 
-void stylize_path(const Path& path, const Style& style, const MeshCue* cue, bool clean,
-                  std::vector<Stroke>& out) {
+void stylize_path(const Path& path, const Style& style, const MeshCue* cue,
+                  const MeshCue* first_cue, bool clean, std::vector<Stroke>& out) {
   // Zero-length segments dropped; fewer than 2 distinct points make no stroke.
   StrokeLine line = drop_repeated_points({path.points, path.depth}, path.closed);
   if (line.points.size() < 2) return;
@@ -167,8 +158,8 @@ void stylize_path(const Path& path, const Style& style, const MeshCue* cue, bool
   }
 
   // Widths: nominal × distance cue × depth cue × flare × inside taper × wiggle.
-  const double distance = style.distance_cue && cue
-                              ? distance_cue_factor(cue->px_per_unit, cue->px_per_unit_initial)
+  const double distance = style.distance_cue && cue && first_cue
+                              ? distance_cue_factor(cue->px_per_unit, first_cue->px_per_unit)
                               : 1.0;
   std::vector<double> width(n);
   double depth_sum = 0.0;
@@ -187,7 +178,7 @@ void stylize_path(const Path& path, const Style& style, const MeshCue* cue, bool
   if (style.taper == TaperMode::Extend && !closed && style.taper_length_px > 0.0) {
     const double ext = style.taper_length_px;
     const int k = std::max(kMinExtensionVertices,
-                           int(std::ceil(ext / std::max(style.max_spacing_px, 1e-3))));
+                           int(std::ceil(ext / std::max(style.max_spacing_px, tol::kMinStyleLengthPx))));
     const glm::dvec2 d0 = glm::normalize(p[1] - p[0]), d1 = glm::normalize(p[n - 1] - p[n - 2]);
     std::vector<glm::dvec2> np;
     std::vector<double> nw;
@@ -209,7 +200,7 @@ void stylize_path(const Path& path, const Style& style, const MeshCue* cue, bool
 
   const double total = arc_lengths(p).back();
   const int bands = style.has_bands()
-                        ? std::clamp(int(std::ceil(total / std::max(style.min_band_px, 1e-3))), 1,
+                        ? std::clamp(int(std::ceil(total / std::max(style.min_band_px, tol::kMinStyleLengthPx))), 1,
                                      std::max(1, style.max_bands))
                         : 1;
   auto band_alpha = [&](int b) {
@@ -279,12 +270,13 @@ void stylize_path(const Path& path, const Style& style, const MeshCue* cue, bool
 }
 
 std::vector<Stroke> stylize_paths(const std::vector<Path>& paths, const StyleFrame& frame,
-                                  const StyleOptions& opt) {
+                                  const StyleFrame& first, const StyleOptions& opt) {
   std::vector<Stroke> out;
   out.reserve(paths.size());
   for (const Path& path : paths) {
     const MeshCue* cue = path.mesh < frame.meshes.size() ? &frame.meshes[path.mesh] : nullptr;
-    stylize_path(path, opt.style_for(path.mesh, path.kind), cue, opt.clean_outlines, out);
+    const MeshCue* first_cue = path.mesh < first.meshes.size() ? &first.meshes[path.mesh] : nullptr;
+    stylize_path(path, opt.style_for(path.mesh, path.kind), cue, first_cue, opt.clean_outlines, out);
   }
   return out;
 }

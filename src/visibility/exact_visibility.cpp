@@ -157,14 +157,13 @@ std::vector<Segment> exact_visibility(const MeshGeometry& g, const Camera& cam,
     const glm::dvec3 P0 = g.positions[e.v0], P1 = g.positions[e.v1];
     const glm::dvec4 c0 = vp * glm::dvec4(P0, 1.0), c1 = vp * glm::dvec4(P1, 1.0);
 
-    // Clip the edge to the near and far planes and w > 0, then to the image.
-    double t0 = 0.0, t1 = 1.0;
-    if (!geom::clip_half_space(c0.z + c0.w, c1.z + c1.w, t0, t1) ||
-        !geom::clip_half_space(c0.w - c0.z, c1.w - c1.z, t0, t1) ||
-        (!cam.orthographic && !geom::clip_half_space(c0.w - tol::kMinClipW, c1.w - tol::kMinClipW, t0, t1)))
-      continue;
-    const glm::dvec4 q0 = c0 + (c1 - c0) * t0, q1 = c0 + (c1 - c0) * t1;
-    const glm::dvec3 p0 = clip_to_image(q0, W, H), p1 = clip_to_image(q1, W, H);
+    // Clip the edge to the near and far planes and the eye's front (geom::clip_edge), then
+    // to the image.
+    const std::optional<geom::ClippedEdge> clipped = geom::clip_edge(c0, c1, W, H);
+    if (!clipped) continue;
+    const geom::ClippedEdge& ce = *clipped;
+    const double t0 = ce.t0, t1 = ce.t1;
+    const glm::dvec3 p0 = ce.p0, p1 = ce.p1;
     const glm::dvec2 A(p0), B(p1), AB = B - A;
     const double len2 = glm::dot(AB, AB);
     if (!(len2 > 0.0) || !std::isfinite(len2)) continue;  // seen end-on: no segment
@@ -173,15 +172,8 @@ std::vector<Segment> exact_visibility(const MeshGeometry& g, const Camera& cam,
     if (std::sqrt(len2) * (s1 - s0) < tol::kExactMinLengthPx) continue;
 
     // Screen parameter s -> edge parameter t (perspective-correct), and back.
-    auto edge_t = [&](double s) {
-      const double num = s * q0.w, den = s * q0.w + (1.0 - s) * q1.w;
-      return t0 + (t1 - t0) * (den != 0.0 ? num / den : s);
-    };
-    auto screen_s = [&](double t) {
-      const double u = (t - t0) / (t1 - t0);
-      const double den = (1.0 - u) * q0.w + u * q1.w;
-      return den != 0.0 ? u * q1.w / den : u;
-    };
+    auto edge_t = [&](double s) { return ce.edge_t(s); };
+    auto screen_s = [&](double t) { return ce.screen_s(t); };
 
     // Candidate occluders: the polygons in the cells under the edge's bounding box.
     const glm::dvec2 ea = A + AB * s0, eb = A + AB * s1;

@@ -8,21 +8,9 @@
 #include "core/feature_edge.h"
 #include "core/mesh_geometry.h"
 #include "core/segment.h"
+#include "options/visibility_options.h"
 
 namespace inkline {
-
-/// How render_frame decides visibility.
-enum class VisibilityMode : uint8_t {
-  IdImage,  // the paper's ID reference image (fast; accuracy set by id-scale)
-  Exact,    // object space, this file (the reference; slower)
-};
-
-struct ExactVisibilityOptions {
-  /// Side of the square image-space grid cells that index the occluders is
-  /// max(W, H) / cells_per_side, with cells_per_side = clamp(sqrt(faces), min, max).
-  int min_cells_per_side = 8;
-  int max_cells_per_side = 512;
-};
 
 struct ExactVisibilityStats {
   size_t occluders = 0;        // projected, near-clipped faces of non-zero image area

@@ -32,14 +32,12 @@ VisibleSegments visible_segments(const IdImage& img, const MeshGeometry& g, cons
     const glm::dvec4 c0 = vp * glm::dvec4(g.positions[e.v0], 1.0);
     const glm::dvec4 c1 = vp * glm::dvec4(g.positions[e.v1], 1.0);
 
-    // Clip the edge to the near and far planes (-w <= z <= w) and to w > 0.
-    double t0 = 0.0, t1 = 1.0;
-    if (!geom::clip_half_space(c0.z + c0.w, c1.z + c1.w, t0, t1) ||
-        !geom::clip_half_space(c0.w - c0.z, c1.w - c1.z, t0, t1) ||
-        !geom::clip_half_space(c0.w - tol::kMinClipW, c1.w - tol::kMinClipW, t0, t1))
-      continue;
-    const glm::dvec4 q0 = c0 + (c1 - c0) * t0, q1 = c0 + (c1 - c0) * t1;
-    const glm::dvec3 p0 = clip_to_image(q0, W, H), p1 = clip_to_image(q1, W, H);
+    // Clip the edge to the near and far planes and to the eye's front (geom::clip_edge).
+    const std::optional<geom::ClippedEdge> clipped = geom::clip_edge(c0, c1, W, H);
+    if (!clipped) continue;
+    const geom::ClippedEdge& ce = *clipped;
+    const double t0 = ce.t0, t1 = ce.t1;
+    const glm::dvec3 p0 = ce.p0, p1 = ce.p1;
 
     // Restrict the scan to the image, widened by the probe radius.
     double s0 = 0.0, s1 = 1.0;
@@ -47,11 +45,7 @@ VisibleSegments visible_segments(const IdImage& img, const MeshGeometry& g, cons
     if (!geom::clip_box(a, b, glm::dvec2(-R - 1), glm::dvec2(W + R + 1, H + R + 1), s0, s1)) continue;
 
     // Screen parameter s -> edge parameter t (perspective-correct) and NDC depth.
-    auto edge_t = [&](double s) {
-      const double num = s * q0.w, den = s * q0.w + (1.0 - s) * q1.w;
-      const double u = den != 0.0 ? num / den : s;
-      return t0 + (t1 - t0) * u;
-    };
+    auto edge_t = [&](double s) { return ce.edge_t(s); };
     auto depth = [&](double s) { return p0.z + (p1.z - p0.z) * s; };
 
     const glm::dvec2 d = b - a;

@@ -7,14 +7,9 @@
 #include "core/mesh_geometry.h"
 #include "core/segment.h"
 #include "raster/id_image.h"
+#include "options/visibility_options.h"
 
 namespace inkline {
-
-struct VisibilityOptions {
-  /// An edge "shows up" at a point when its ID is found there or within this distance
-  /// along the image-space perpendicular (the paper: "within two pixels in practice").
-  int probe_px = 2;  // [ID-image px]
-};
 
 struct VisibleSegments {
   std::vector<Segment> segments;

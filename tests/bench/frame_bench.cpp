@@ -1,6 +1,6 @@
 // Per-stage timings of one frame on real meshes, at the foundation issue's camera:
 //   build/release/tests/inkline_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
-// Stages are timed separately (detect, ID image, visible segments) and together.
+// Stages are timed separately (detect, ID image, visible segments) and as the whole frame.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
@@ -10,7 +10,10 @@
 
 #include "pipeline/prepare_scene.h"
 #include "pipeline/render_frame.h"
+#include "raster/scene_renderers.h"
 #include "scene/scene.h"
+#include "silhouette/detect_edges.h"
+#include "visibility/visible_segments.h"
 
 using namespace inkline;
 
@@ -18,7 +21,7 @@ namespace {
 
 struct Fixture {
   PreparedScene scene;
-  std::unique_ptr<IdRenderer> ids;
+  std::unique_ptr<SceneRenderers> renderers;  // the ID rasterizer
 };
 
 // The scene of the command: fitted mesh, eye (2.5,-2.5,1.8), z up, fov 35, 512².
@@ -31,7 +34,7 @@ Fixture* load(const std::string& name, int size) {
   s.camera_given = true;
   s.camera.width = s.camera.height = size;
   auto* f = new Fixture{prepare_scene(s), nullptr};
-  f->ids = std::make_unique<IdRenderer>(f->scene.geometry);
+  f->renderers = std::make_unique<SceneRenderers>(f->scene.geometry, FrameOptions{});
   return f;
 }
 
@@ -51,16 +54,17 @@ void frame(benchmark::State& state, const std::string& name, const std::string& 
   const MeshGeometry& g = f->scene.geometry;
   const Camera& cam = f->scene.camera;
   const DetectedEdges detected = detect_edges(g, cam);
-  const IdImage img = f->ids->render(cam, g, detected.features, 1.0);
+  IdRasterizer& ids = f->renderers->ids();
+  const IdImage img = ids.render(cam, detected.features, 1.0);
   for (auto _ : state) {
     if (stage == "detect") {
       benchmark::DoNotOptimize(detect_edges(g, cam));
     } else if (stage == "id_image") {
-      benchmark::DoNotOptimize(f->ids->render(cam, g, detected.features, 1.0));
+      benchmark::DoNotOptimize(ids.render(cam, detected.features, 1.0));
     } else if (stage == "visibility") {
       benchmark::DoNotOptimize(visible_segments(img, g, cam, detected.features));
-    } else {  // detect + ID image + visible segments, as render_frame runs them
-      benchmark::DoNotOptimize(render_frame(g, *f->ids, cam, FrameOptions{}));
+    } else {  // the whole render_frame: detect, ID image, visible segments, linking, strokes
+      benchmark::DoNotOptimize(render_frame(g, cam, FrameOptions{}, *f->renderers));
     }
   }
 }

@@ -13,6 +13,7 @@
 #include "hatch/tone_error.h"
 #include "pipeline/prepare_scene.h"
 #include "pipeline/render_frame.h"
+#include "raster/scene_renderers.h"
 #include "raster/silhouette_image.h"
 #include "scene/scene.h"
 
@@ -22,8 +23,7 @@ namespace {
 
 struct HatchFixture {
   PreparedScene scene;
-  std::unique_ptr<IdRenderer> ids;
-  std::unique_ptr<HatchRenderer> hatch;
+  std::unique_ptr<SceneRenderers> renderers;  // ID image and shading
   FrameResult lines;
 };
 
@@ -40,9 +40,10 @@ HatchFixture* fixture() {
   s.camera.height = 480;
   f = std::make_unique<HatchFixture>();
   f->scene = prepare_scene(s);
-  f->ids = std::make_unique<IdRenderer>(f->scene.geometry);
-  f->hatch = std::make_unique<HatchRenderer>(f->scene.geometry, ToneOptions{});
-  f->lines = render_frame(f->scene.geometry, *f->ids, f->scene.camera, FrameOptions{});
+  FrameOptions with_hatching;
+  with_hatching.hatch.enabled = true;
+  f->renderers = std::make_unique<SceneRenderers>(f->scene.geometry, with_hatching);
+  f->lines = render_frame(f->scene.geometry, f->scene.camera, FrameOptions{}, *f->renderers);
   return f.get();
 }
 
@@ -58,21 +59,22 @@ void hatch(benchmark::State& state, const std::string& part) {
   if (part == "place_steps") opt.steps = int(state.range(0));
   else opt.density = double(state.range(0)) / 100.0;
   const Camera& cam = f->scene.camera;
-  const std::vector<Stroke>& lines = f->lines.frame.layers[0].strokes;
-  const ToneImage tone = f->hatch->tone.render(cam, opt.light_dir);
-  const DirectionImage dir = f->hatch->direction.render(cam);
+  const std::vector<Stroke>& lines = f->lines.frame.find(LayerKind::Lines)->strokes;
+  const glm::dvec3 light = FrameOptions{}.light_dir;
+  SceneRenderers& r = *f->renderers;
+  const ToneImage tone = r.tone().render(cam, light);
+  const DirectionImage dir = r.direction().render(cam);
   const SilhouetteImage sil = silhouette_image(lines, cam.width, cam.height);
   double strokes = 0, error = 0;
   for (auto _ : state) {
     if (part == "all") {
-      FrameStats st;
-      HatchFrame h = hatch_frame(f->scene.geometry, *f->hatch, cam, lines, opt, st);
+      HatchFrame h = hatch_frame(r, cam, light, lines, opt);
       strokes = double(h.strokes.size());
       error = h.tone_error;
       benchmark::DoNotOptimize(h);
     } else if (part == "images") {
-      benchmark::DoNotOptimize(f->hatch->tone.render(cam, opt.light_dir));
-      benchmark::DoNotOptimize(f->hatch->direction.render(cam));
+      benchmark::DoNotOptimize(r.tone().render(cam, light));
+      benchmark::DoNotOptimize(r.direction().render(cam));
     } else {
       HatchPlacement p = place_strokes(tone, dir, sil, opt);
       strokes = double(p.strokes.size());

@@ -17,7 +17,10 @@
 #include "link/make_paths.h"
 #include "pipeline/prepare_scene.h"
 #include "pipeline/render_frame.h"
+#include "raster/scene_renderers.h"
 #include "scene/scene.h"
+#include "silhouette/detect_edges.h"
+#include "visibility/visible_segments.h"
 
 using namespace inkline;
 
@@ -25,7 +28,7 @@ namespace {
 
 struct LinkInput {
   PreparedScene scene;
-  std::unique_ptr<IdRenderer> ids;
+  std::unique_ptr<SceneRenderers> renderers;  // the ID rasterizer
   DetectedEdges detected;
   IdImage img;
   std::vector<Segment> segments;
@@ -43,11 +46,11 @@ LinkInput* input(const std::string& name) {
   s.camera_given = true;  // the foundation camera: eye (2.5,-2.5,1.8) as given
   slot = std::make_unique<LinkInput>();
   slot->scene = prepare_scene(s);
-  slot->ids = std::make_unique<IdRenderer>(slot->scene.geometry);
+  slot->renderers = std::make_unique<SceneRenderers>(slot->scene.geometry, FrameOptions{});
   const MeshGeometry& g = slot->scene.geometry;
   const Camera& cam = slot->scene.camera;
   slot->detected = detect_edges(g, cam);
-  slot->img = slot->ids->render(cam, g, slot->detected.features, 1.0);
+  slot->img = slot->renderers->ids().render(cam, slot->detected.features, 1.0);
   slot->segments = visible_segments(slot->img, g, cam, slot->detected.features).segments;
   return slot.get();
 }

@@ -11,6 +11,7 @@
 
 #include "pipeline/prepare_scene.h"
 #include "pipeline/render_frame.h"
+#include "raster/scene_renderers.h"
 #include "scene/scene.h"
 #include "stylize/stylize_paths.h"
 
@@ -20,7 +21,7 @@ namespace {
 
 struct StylizeFixture {
   PreparedScene scene;
-  std::unique_ptr<IdRenderer> ids;
+  std::unique_ptr<SceneRenderers> renderers;  // the ID rasterizer
   std::vector<Path> paths;
 };
 
@@ -38,8 +39,8 @@ StylizeFixture* triceratops() {
   s.camera.width = s.camera.height = 512;
   f = std::make_unique<StylizeFixture>();
   f->scene = prepare_scene(s);
-  f->ids = std::make_unique<IdRenderer>(f->scene.geometry);
-  f->paths = render_frame(f->scene.geometry, *f->ids, f->scene.camera, FrameOptions{}).paths;
+  f->renderers = std::make_unique<SceneRenderers>(f->scene.geometry, FrameOptions{});
+  f->paths = render_frame(f->scene.geometry, f->scene.camera, FrameOptions{}, *f->renderers).paths;
   return f.get();
 }
 
@@ -58,8 +59,8 @@ void stylize_only(benchmark::State& state, std::string preset, bool clean) {
   const StyleOptions o = options_for(preset, clean);
   size_t strokes = 0;
   for (auto _ : state) {
-    const std::vector<Stroke> s =
-        stylize_paths(f->paths, style_frame(f->scene.geometry, f->scene.camera), o);
+    const StyleFrame cues = style_frame(f->scene.geometry, f->scene.camera);
+    const std::vector<Stroke> s = stylize_paths(f->paths, cues, cues, o);
     strokes = s.size();
     benchmark::DoNotOptimize(s.data());
   }
@@ -73,7 +74,7 @@ void whole_frame(benchmark::State& state, std::string preset, bool clean) {
   FrameOptions opt;
   opt.style = options_for(preset, clean);
   for (auto _ : state)
-    benchmark::DoNotOptimize(render_frame(f->scene.geometry, *f->ids, f->scene.camera, opt));
+    benchmark::DoNotOptimize(render_frame(f->scene.geometry, f->scene.camera, opt, *f->renderers));
 }
 
 const bool registered = [] {

@@ -125,7 +125,7 @@ TEST(svg_diff, empty_against_nonempty_has_zero_recall) {
 TEST(svg_diff, reads_inklines_own_cairo_output) {
   Frame f;
   f.width = f.height = 64;
-  Layer layer{"lines", {}};
+  Layer layer = make_layer(LayerKind::Lines, "lines");
   Stroke s1;
   s1.points = {{1.25, 2.5}, {40.125, 30}, {60, 5}};
   Stroke s2;

@@ -34,7 +34,7 @@ Frame one_line_frame() {
   f.height = 20;
   Stroke s;
   s.points = {{1.0, 2.0}, {30.5, 15.25}};
-  f.layers.push_back({"lines", {s}});
+  f.add_layer(make_layer(LayerKind::Lines, "lines", {s}));
   return f;
 }
 std::string slurp(const std::string& p) {

@@ -15,6 +15,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <pugixml.hpp>
 
+#include "core/math.h"
 #include "export/svg_diff.h"
 #include "export/write_frame.h"
 #include "pipeline/prepare_scene.h"
@@ -64,11 +65,11 @@ struct Both {
 // Both modes on g seen by cam (near/far filled in from g where 0); SVGs written.
 Both render_both(const MeshGeometry& g, Camera cam, const std::string& name, double id_scale = 1.0) {
   cam = with_scene_depth_range(cam, g);
-  IdRenderer ids(g);
   FrameOptions ex, id;
   ex.visibility_mode = VisibilityMode::Exact;
   id.id_scale = id_scale;
-  Both b{render_frame(g, ids, cam, ex), render_frame(g, ids, cam, id)};
+  SceneRenderers renderers(g, id);  // the ID image (the exact frame draws without it)
+  Both b{render_frame(g, cam, ex, renderers), render_frame(g, cam, id, renderers)};
   write_frame(b.exact.frame, (out_dir() / (name + "-exact.svg")).string());
   write_frame(b.id.frame, (out_dir() / (name + "-id.svg")).string());
   return b;
@@ -178,7 +179,7 @@ TEST(extremes, near_plane_cutting_and_far_away) {
   const Both cut = render_both(g, cam, "near-cap");
   const double R = sphere_outline_px(cam, 0.5);
   ASSERT_TRUE(all_finite(cut.exact.segments) && all_finite(cut.id.segments));
-  EXPECT_NEAR(length_of(cut.exact.segments), 2 * glm::pi<double>() * R, 0.01 * 2 * glm::pi<double>() * R);
+  EXPECT_NEAR(length_of(cut.exact.segments), 2 * kPi * R, 0.01 * 2 * kPi * R);
   EXPECT_GE(diff_polylines(lines_of(cut.id.segments), lines_of(cut.exact.segments), {1.0}).f1, 0.95);
 
   cam.near_plane = 1.95;  // beyond the rim: only the inside of the back cap is in view
@@ -324,7 +325,7 @@ TEST(extremes, extreme_aspect_and_tiny_images) {
         EXPECT_NEAR(glm::length(p - c), r, 0.05 * std::max(1.0, r / 100)) << w << "x" << h;
         EXPECT_TRUE(p.x >= 0 && p.x <= w && p.y >= 0 && p.y <= h);
       }
-    EXPECT_NEAR(length_of(b.exact.segments), 2 * glm::pi<double>() * r, 0.02 * 2 * glm::pi<double>() * r);
+    EXPECT_NEAR(length_of(b.exact.segments), 2 * kPi * r, 0.02 * 2 * kPi * r);
     for (const Segment& s : b.id.segments)
       for (glm::dvec2 p : {s.a, s.b}) EXPECT_LT(glm::length(p - c), r + 3.0) << w << "x" << h;
   }

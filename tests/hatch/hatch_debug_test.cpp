@@ -54,10 +54,10 @@ TEST(hatch_debug, DISABLED_dump_triceratops) {
   env("HATCH_STEPS", opt.steps);
   env("HATCH_MIN_LENGTH", opt.min_length_px);
   env("HATCH_AMBIENT", opt.tone.ambient);
-  HatchRenderer r(*g, opt.tone);
-  const ToneImage tone = r.tone.render(cam, opt.light_dir);
-  const DirectionImage dir = r.direction.render(cam);
-  const SilhouetteImage sil = silhouette_image(fr.frame.layers[0].strokes, cam.width, cam.height);
+  const ShadedMesh mesh(*g, opt.tone.smooth_angle_deg);
+  const ToneImage tone = ToneRenderer(mesh, opt.tone).render(cam, FrameOptions{}.light_dir);
+  const DirectionImage dir = DirectionRenderer(mesh).render(cam);
+  const SilhouetteImage sil = silhouette_image(fr.frame.find(LayerKind::Lines)->strokes, cam.width, cam.height);
   HatchPlacement p = place_strokes(tone, dir, sil, opt);
   const Layer layer = final_strokes(p.strokes, sil, tone, opt);
   const ToneComparison c = compare_tone(layer.strokes, tone);

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "core/math.h"
 #include "geom/predicates.h"
 #include "hatch/hatch_frame.h"
 #include "pipeline/prepare_scene.h"
@@ -18,26 +19,26 @@ namespace {
 FrameResult hatched(const MeshGeometry& g, const Camera& cam, glm::dvec3 light = {-1, 1, 2}) {
   FrameOptions opt;
   opt.hatch.enabled = true;
-  opt.hatch.light_dir = light;
+  opt.light_dir = light;
   return test::render(g, cam, opt);
 }
 
-const Layer& layer(const Frame& f, const std::string& name) {
-  for (const Layer& l : f.layers)
-    if (l.name == name) return l;
-  throw std::runtime_error("no layer " + name);
+const Layer& layer(const Frame& f, LayerKind kind) {
+  const Layer* l = f.find(kind);
+  if (!l) throw std::runtime_error("no layer of that kind");
+  return *l;
 }
 
 // Number of hatch strokes whose flattened curve meets an outline polyline anywhere but at one
 // of the hatch stroke's end points.
 size_t crossings(const Frame& f) {
   std::vector<std::pair<glm::dvec2, glm::dvec2>> outline;
-  for (const Stroke& s : layer(f, "lines").strokes) {
+  for (const Stroke& s : layer(f, LayerKind::Lines).strokes) {
     const auto pl = stroke_polyline(s);
     for (size_t i = 1; i < pl.size(); ++i) outline.push_back({pl[i - 1], pl[i]});
   }
   size_t bad = 0;
-  for (const Stroke& h : layer(f, "hatching").strokes) {
+  for (const Stroke& h : layer(f, LayerKind::Hatching).strokes) {
     const auto pl = stroke_polyline(h);
     bool hit = false;
     for (size_t i = 1; i < pl.size() && !hit; ++i)
@@ -55,13 +56,17 @@ size_t crossings(const Frame& f) {
 TEST(hatch_frame, sphere_strokes_do_not_cross_the_outline) {
   const MeshGeometry g = test::geometry_of({{make_uv_sphere()}});
   const FrameResult r = hatched(g, test::look_at(g, {2.5, -2.5, 1.8}, glm::dvec3(0.0), 256, 256));
-  ASSERT_GT(layer(r.frame, "hatching").strokes.size(), 50u);
+  ASSERT_GT(layer(r.frame, LayerKind::Hatching).strokes.size(), 50u);
   EXPECT_EQ(crossings(r.frame), 0u);
-  EXPECT_EQ(r.frame.layers.front().name, "hatching");  // drawn under the lines
+  ASSERT_EQ(r.frame.layers.size(), 2u);  // drawn under the lines, each layer named
+  EXPECT_EQ(r.frame.layers[0].kind, LayerKind::Hatching);
+  EXPECT_EQ(r.frame.layers[0].name, "hatching");
+  EXPECT_EQ(r.frame.layers[1].kind, LayerKind::Lines);
+  EXPECT_EQ(r.frame.layers[1].name, "lines");
   EXPECT_EQ(r.stats.get_count("hatch_strokes"), double(r.hatch_strokes.size()));
   EXPECT_GE(r.stats.get_count("tone_error"), 0.0);
   EXPECT_GE(r.stats.get_ms("hatch"), 0.0);
-  for (const Stroke& s : layer(r.frame, "hatching").strokes) {
+  for (const Stroke& s : layer(r.frame, LayerKind::Hatching).strokes) {
     EXPECT_TRUE(s.cubic);
     EXPECT_EQ((s.points.size() - 1) % 3, 0u);
   }
@@ -70,7 +75,7 @@ TEST(hatch_frame, sphere_strokes_do_not_cross_the_outline) {
 TEST(hatch_frame, torus_strokes_do_not_cross_the_outline) {
   const MeshGeometry g = test::geometry_of({{make_torus()}});
   const FrameResult r = hatched(g, test::look_at(g, {2.0, -2.0, 1.6}, glm::dvec3(0.0), 320, 320));
-  ASSERT_GT(layer(r.frame, "hatching").strokes.size(), 50u);
+  ASSERT_GT(layer(r.frame, LayerKind::Hatching).strokes.size(), 50u);
   EXPECT_EQ(crossings(r.frame), 0u);
 }
 
@@ -81,7 +86,7 @@ TEST(hatch_frame, triceratops_strokes_do_not_cross_silhouettes_or_creases) {
   cam.width = 640, cam.height = 480;
   cam = with_scene_depth_range(cam, *g);
   const FrameResult r = hatched(*g, cam);
-  ASSERT_GT(layer(r.frame, "hatching").strokes.size(), 300u);
+  ASSERT_GT(layer(r.frame, LayerKind::Hatching).strokes.size(), 300u);
   EXPECT_EQ(crossings(r.frame), 0u);
 }
 
@@ -89,14 +94,14 @@ TEST(hatch_frame, sphere_lit_from_one_side_has_more_ink_on_the_dark_side) {
   // Light from screen-right: ink per object pixel grows monotonically from right to left.
   const MeshGeometry g = test::geometry_of({{make_uv_sphere()}});
   const Camera cam = test::look_at(g, {0, -3, 0}, glm::dvec3(0.0), 256, 256, 30.0);
-  HatchOptions opt;
-  opt.light_dir = {1, 0, 0};
-  opt.tone.ambient = 0.15;
-  HatchRenderer hr(g, opt.tone);
-  const ToneImage tone = hr.tone.render(cam, opt.light_dir);
+  FrameOptions fo;
+  fo.hatch.enabled = true;
+  fo.hatch.tone.ambient = 0.15;
+  const glm::dvec3 light(1, 0, 0);
+  SceneRenderers renderers(g, fo);
+  const ToneImage tone = renderers.tone().render(cam, light);
   FrameResult fr = test::render(g, cam);
-  FrameStats st;
-  const HatchFrame h = hatch_frame(g, hr, cam, fr.frame.layers[0].strokes, opt, st);
+  const HatchFrame h = hatch_frame(renderers, cam, light, fr.frame.find(LayerKind::Lines)->strokes, fo.hatch);
   // The dark half (n·l ≤ 0, tone = ambient) and four vertical bands over the lit half, from
   // the terminator (the disc's centre) to the lit limb.
   int x0 = 256, x1 = 0;
@@ -125,18 +130,17 @@ TEST(hatch_frame, lit_plane_gets_parallel_strokes_along_its_direction_field) {
   const MeshGeometry g = test::geometry_of({{make_plane(1.0, 4)}});
   Camera cam = test::look_at(g, {0.5, -2, 2}, glm::dvec3(0.0), 200, 200, 40.0);
   cam.orthographic = true;
-  HatchOptions opt;
-  opt.light_dir = {1, 1, 1};
-  HatchRenderer hr(g, opt.tone);
-  const DirectionImage dir = hr.direction.render(cam);
+  FrameOptions fo;
+  fo.hatch.enabled = true;
+  SceneRenderers renderers(g, fo);
+  const DirectionImage dir = renderers.direction().render(cam);
   FrameResult fr = test::render(g, cam);
-  FrameStats st;
-  const HatchFrame h = hatch_frame(g, hr, cam, fr.frame.layers[0].strokes, opt, st);
+  const HatchFrame h = hatch_frame(renderers, cam, {1, 1, 1}, fr.frame.find(LayerKind::Lines)->strokes, fo.hatch);
   ASSERT_GT(h.strokes.size(), 30u);
   const double field = dir.at(100, 100);
   for (const HatchStroke& s : h.strokes) {
     const glm::dvec2 d = s.b() - s.a();
-    double a = std::atan2(-d.y, d.x) * 180 / M_PI - field;
+    double a = degrees(std::atan2(-d.y, d.x)) - field;
     while (a > 90) a -= 180;
     while (a < -90) a += 180;
     EXPECT_LT(std::abs(a), 1.0);

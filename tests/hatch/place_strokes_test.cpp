@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "core/math.h"
 #include "hatch/final_strokes.h"
 #include "hatch/place_strokes.h"
 #include "hatch/tone_error.h"
@@ -43,7 +44,7 @@ Images make(int w, int h, Tone tone, Obj obj, float angle_deg) {
 
 double chord_angle_deg(const HatchStroke& s) {
   const glm::dvec2 d = s.b() - s.a();
-  double a = std::atan2(-d.y, d.x) * 180.0 / M_PI;
+  double a = std::atan2(-d.y, d.x) * 180.0 / kPi;
   if (a > 90) a -= 180;
   if (a < -90) a += 180;
   return a;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <random>
 
+#include "core/math.h"
 #include "geom/predicates.h"
 
 using namespace inkline;
@@ -23,7 +24,7 @@ Segment seg(glm::dvec2 a, glm::dvec2 b, uint32_t edge, std::vector<uint32_t> nb 
 
 double angle_deg(const Segment& s, const Segment& t) {
   const glm::dvec2 u = s.b - s.a, v = t.b - t.a;
-  return std::atan2(std::fabs(u.x * v.y - u.y * v.x), std::fabs(glm::dot(u, v))) * 180.0 / M_PI;
+  return std::atan2(std::fabs(u.x * v.y - u.y * v.x), std::fabs(glm::dot(u, v))) * 180.0 / kPi;
 }
 
 // Length of the union of the segments' projections onto the x axis.
@@ -80,7 +81,7 @@ TEST(correct_overlaps, shorter_segment_along_a_longer_one_is_eliminated) {
 // Not adjacent (no neighbour), not nearly parallel (2°), or not overlapping: untouched.
 TEST(correct_overlaps, leaves_other_pairs_alone) {
   EXPECT_EQ(correct_overlaps({seg({0, 0}, {10, 0}, 0), seg({3, 0.5}, {6, 0.5}, 1)}).segments.size(), 2u);
-  const double r = 2.0 * M_PI / 180.0;
+  const double r = 2.0 * kPi / 180.0;
   const auto tilted = correct_overlaps({seg({0, 0}, {10, 0}, 0, {1}), seg({3, 0}, {3 + 5 * std::cos(r), 5 * std::sin(r)}, 1)});
   EXPECT_EQ(tilted.segments.size(), 2u);
   EXPECT_EQ(tilted.merged, 0u);
@@ -102,7 +103,7 @@ TEST(correct_overlaps, random_nearly_collinear_sets) {
     std::vector<Segment> segs;
     const int n = count(rng);
     for (int i = 0; i < n; ++i) {
-      const double x = x0(rng), l = len(rng), y = off(rng), a = ang(rng) * M_PI / 180.0;
+      const double x = x0(rng), l = len(rng), y = off(rng), a = ang(rng) * kPi / 180.0;
       glm::dvec2 p(x, y), q(x + l * std::cos(a), y + l * std::sin(a));
       if (rng() % 2) std::swap(p, q);  // either direction
       segs.push_back(seg(p, q, uint32_t(i)));

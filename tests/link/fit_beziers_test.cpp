@@ -6,6 +6,8 @@
 #include <cmath>
 #include <random>
 
+#include "core/math.h"
+
 using namespace inkline;
 
 namespace {
@@ -63,7 +65,7 @@ TEST(fit_beziers, stays_within_the_bound) {
 // square keeps its corners; two points give the straight segment.
 TEST(fit_beziers, closed_corners_and_degenerate_input) {
   std::vector<glm::dvec2> circle;
-  for (int i = 0; i < 90; ++i) circle.push_back({50 * std::cos(i * M_PI / 45), 50 * std::sin(i * M_PI / 45)});
+  for (int i = 0; i < 90; ++i) circle.push_back({50 * std::cos(i * kPi / 45), 50 * std::sin(i * kPi / 45)});
   const auto c = fit_beziers(circle, true, {0.5, 60});
   EXPECT_EQ(c.front(), c.back());
   EXPECT_LE(curve_error(c, circle, true), 0.51);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/math.h"
 #include "geom/predicates.h"
 #include "support/scenes.h"
 
@@ -70,7 +71,7 @@ double max_distance(const std::vector<Path>& paths, const std::vector<Segment>& 
 }
 
 double longest_overlap(const std::vector<Path>& paths, bool exact, double parallel_deg) {
-  const double max_rad = parallel_deg * M_PI / 180.0;
+  const double max_rad = parallel_deg * kPi / 180.0;
   double longest = 0.0;
   for (size_t i = 0; i < paths.size(); ++i)
     for (size_t j = i + 1; j < paths.size(); ++j)

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "core/math.h"
 #include "geom/predicates.h"
 #include "link/path_stats.h"
 #include "raster/id_image.h"
@@ -50,7 +51,7 @@ TEST(link_segments, check_match_rejections) {
   EXPECT_EQ(link_segments({seg({0, 0}, {10, 0}, 0), seg({11.9, 0}, {20, 0}, 1)}, g, nullptr, {}).size(), 1u);
   EXPECT_EQ(link_segments({seg({0, 0}, {10, 0}, 0), seg({12.1, 0}, {20, 0}, 1)}, g, nullptr, {}).size(), 2u);
   // Just over θmax is rejected, 44° is linked.
-  const double r45 = 45.01 * M_PI / 180.0, r44 = 44.0 * M_PI / 180.0;
+  const double r45 = 45.01 * kPi / 180.0, r44 = 44.0 * kPi / 180.0;
   EXPECT_EQ(link_segments({seg({0, 0}, {10, 0}, 0), seg({10, 0}, {10 + 10 * std::cos(r45), 10 * std::sin(r45)}, 1)}, g, nullptr, {}).size(), 2u);
   EXPECT_EQ(link_segments({seg({0, 0}, {10, 0}, 0), seg({10, 0}, {10 + 10 * std::cos(r44), 10 * std::sin(r44)}, 1)}, g, nullptr, {}).size(), 1u);
   // n starts 0.7 px behind s's end: the ends overlap too much.
@@ -69,7 +70,7 @@ TEST(link_segments, check_match_rejections) {
 TEST(link_segments, better_angle_wins_and_divorced_relink) {
   // s0 ends at (10,0). s1 leaves at 30°, s2 straight on (both start at (10,0)); s1 is tried
   // first and linked, then s2 (0°) replaces it.
-  const double r = 30.0 * M_PI / 180.0;
+  const double r = 30.0 * kPi / 180.0;
   const std::vector<Segment> segs = {seg({0, 0}, {10, 0}, 0),
                                      seg({10, 0}, {10 + 10 * std::cos(r), 10 * std::sin(r)}, 1),
                                      seg({10, 0}, {20, 0}, 2)};
@@ -112,7 +113,7 @@ TEST(link_segments, ends_short_of_a_shared_vertex_meet_there) {
   Segment s = seg({10, 30}, {28.8, 30}, 0);
   s.ta = 0.0, s.tb = 0.94;
   // Edge 1 leaves vertex 1 at 20°, 10 px long, and is visible from 1.2 px on (t = 0.12).
-  const glm::dvec2 dir(std::cos(20.0 * M_PI / 180.0), std::sin(20.0 * M_PI / 180.0));
+  const glm::dvec2 dir(std::cos(20.0 * kPi / 180.0), std::sin(20.0 * kPi / 180.0));
   Segment n = seg(glm::dvec2(30, 30) + 1.2 * dir, glm::dvec2(30, 30) + 10.0 * dir, 1);
   n.ta = 0.12, n.tb = 1.0;
   ASSERT_GT(glm::length(n.a - s.b), 2.0);
@@ -155,7 +156,7 @@ const double kIdScales[] = {1.0, 2.0, 4.0};
 // tan(asin(r / d)) / tan(fovy / 2) · H / 2 around the image centre.
 double distance_to_sphere_outline(const std::vector<Path>& paths, const Camera& cam, double r) {
   const double d = glm::length(cam.eye - cam.target);
-  const double R = std::tan(std::asin(r / d)) / std::tan(cam.fovy_deg * M_PI / 360.0) * cam.height / 2.0;
+  const double R = std::tan(std::asin(r / d)) / std::tan(cam.fovy_deg * kPi / 360.0) * cam.height / 2.0;
   const glm::dvec2 c(cam.width / 2.0, cam.height / 2.0);
   double worst = 0.0;
   for (const Path& p : paths)
@@ -193,7 +194,7 @@ TEST(link_segments, sphere_outline_is_one_closed_path) {
 // (id-scale 1, 2, 4): 3, 7, 3 (before parasites were absorbed: 11, 7, 13).
 TEST(link_segments, torus_at_30_degrees_outer_loop_closed_no_duplicates) {
   const MeshGeometry g = geometry_of({{make_torus(0.35, 0.15, 128, 48)}});
-  const double d = 3.0, el = 30.0 * M_PI / 180.0;
+  const double d = 3.0, el = 30.0 * kPi / 180.0;
   for (double scale : kIdScales) {
     SCOPED_TRACE("id-scale " + std::to_string(scale));
     FrameOptions opt;

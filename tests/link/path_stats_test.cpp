@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "core/math.h"
+
 using namespace inkline;
 
 namespace {
@@ -43,7 +45,7 @@ TEST(path_stats, zigzags) {
   // A circle has none; a square's 90° corners are not sharper than 90° — unless two of them
   // lie within 2 px (a 1 px square turns back within 1 px: reversals).
   std::vector<glm::dvec2> circle;
-  for (int i = 0; i < 64; ++i) circle.push_back({50 * std::cos(i * M_PI / 32), 50 * std::sin(i * M_PI / 32)});
+  for (int i = 0; i < 64; ++i) circle.push_back({50 * std::cos(i * kPi / 32), 50 * std::sin(i * kPi / 32)});
   EXPECT_EQ(count_zigzags(path(circle, true)), 0u);
   EXPECT_EQ(count_zigzags(path({{0, 0}, {10, 0}, {10, 10}, {0, 10}}, true)), 0u);
   EXPECT_GE(count_zigzags(path({{0, 0}, {1, 0}, {1, 1}, {0, 1}}, true)), 1u);

@@ -1,4 +1,4 @@
-#include "raster/id_image.h"
+#include "raster/gl_id_rasterizer.h"
 
 #include <gtest/gtest.h>
 
@@ -17,8 +17,8 @@ TEST(id_image, cube_ids_are_exact) {
   const MeshGeometry g = geometry_of({{make_cube(1.0)}});
   const Camera cam = look_at(g, {2.5, -2.5, 1.8});
   const DetectedEdges d = detect_edges(g, cam);
-  IdRenderer r(g);
-  const IdImage img = r.render(cam, g, d.features, 1.0);
+  GlIdRasterizer r(g);
+  const IdImage img = r.render(cam, d.features, 1.0);
   ASSERT_EQ(img.width, 512);
   ASSERT_EQ(img.n_faces, 12u);
   std::set<uint32_t> faces, features;
@@ -52,8 +52,8 @@ TEST(id_image, hidden_edges_lose_the_depth_test) {
   // Every edge as a feature: the 3 edges meeting at the hidden corner must not show.
   std::vector<FeatureEdge> all;
   for (uint32_t i = 0; i < g.n_edges(); ++i) all.push_back({i, EdgeKind::Crease});
-  IdRenderer r(g);
-  const IdImage img = r.render(cam, g, all, 1.0);
+  GlIdRasterizer r(g);
+  const IdImage img = r.render(cam, all, 1.0);
   std::set<uint32_t> shown;
   for (uint32_t id : img.ids)
     if (img.is_feature(id)) shown.insert(all[img.feature_index(id)].edge);
@@ -69,11 +69,11 @@ TEST(id_image, hidden_edges_lose_the_depth_test) {
 TEST(id_image, id_scale_sets_resolution) {
   const MeshGeometry g = geometry_of({{make_cube(1.0)}});
   Camera cam = look_at(g, {2.5, -2.5, 1.8}, glm::dvec3(0.0), 300, 200);
-  IdRenderer r(g);
-  const IdImage half = r.render(cam, g, {}, 0.5);
+  GlIdRasterizer r(g);
+  const IdImage half = r.render(cam, {}, 0.5);
   EXPECT_EQ(half.width, 150);
   EXPECT_EQ(half.height, 100);
-  const IdImage twice = r.render(cam, g, {}, 2.0);
+  const IdImage twice = r.render(cam, {}, 2.0);
   EXPECT_EQ(twice.width, 600);
   EXPECT_DOUBLE_EQ(twice.scale_y, 2.0);
 }
@@ -111,8 +111,8 @@ TEST(id_image, ids_above_2_to_the_24_are_exact) {
   cam.width = cam.height = 16;
   cam.near_plane = 1.0;
   cam.far_plane = 3.0;
-  IdRenderer r(g);
-  const IdImage img = r.render(cam, g, {}, 1.0);
+  GlIdRasterizer r(g);
+  const IdImage img = r.render(cam, {}, 1.0);
   const uint32_t first = uint32_t(g.faces.size()) - 1;  // ID of the quad's first triangle
   ASSERT_GT(first, 1u << 24);
   std::set<uint32_t> seen(img.ids.begin(), img.ids.end());

@@ -26,7 +26,8 @@ Camera top_down(const MeshGeometry& g, int size, double height) {
 TEST(tone_image, lit_plane_is_lambert_without_acne) {
   const MeshGeometry g = test::geometry_of({{make_plane(1.0, 8)}});
   const Camera cam = top_down(g, 128, 1.5);
-  ToneRenderer r(g);
+  const ShadedMesh mesh(g, ToneOptions{}.smooth_angle_deg);
+  ToneRenderer r(mesh);
   for (const glm::dvec3 l : {glm::dvec3(0, 0, 1), glm::dvec3(1, 0, 1), glm::dvec3(-1, 2, 1)}) {
     const ToneImage img = r.render(cam, l);
     const double expected = 255.0 * glm::normalize(l).z;
@@ -49,7 +50,8 @@ TEST(tone_image, cube_casts_a_shadow_on_the_plane) {
   append_mesh(scene, make_cube(0.4), 1.0, {0.0, 0.0, 0.3});
   const MeshGeometry g = test::geometry_of({{scene}});
   const Camera cam = top_down(g, 200, 2.0);  // 100 px per unit, x right, y up
-  ToneRenderer r(g);
+  const ShadedMesh mesh(g, ToneOptions{}.smooth_angle_deg);
+  ToneRenderer r(mesh);
   const ToneImage img = r.render(cam, {1, 0, 1});
   auto px = [&](double x, double y) { return img.at(int(100 + x * 100), int(100 - y * 100)); };
   // The cube (z 0.1 … 0.5) throws its shadow towards −x, over x ∈ [−0.7, −0.2] beside it.
@@ -58,7 +60,7 @@ TEST(tone_image, cube_casts_a_shadow_on_the_plane) {
   EXPECT_NEAR(px(-0.45, 0.6), 255 / std::sqrt(2.0), 1.0);  // beside the shadow
   ToneOptions no_shadows;
   no_shadows.shadows = false;
-  ToneRenderer flat(g, no_shadows);
+  ToneRenderer flat(mesh, no_shadows);
   const ToneImage lit = flat.render(cam, {1, 0, 1});
   EXPECT_NEAR(lit.at(int(100 - 45), 100), 255 / std::sqrt(2.0), 1.0);
 }
@@ -66,7 +68,8 @@ TEST(tone_image, cube_casts_a_shadow_on_the_plane) {
 TEST(tone_image, sphere_is_dark_on_the_side_away_from_the_light) {
   const MeshGeometry g = test::geometry_of({{make_uv_sphere(0.5, 96, 48)}});
   const Camera cam = test::look_at(g, {0, -3, 0}, glm::dvec3(0.0), 128, 128, 30.0);
-  ToneRenderer r(g);
+  const ShadedMesh mesh(g, ToneOptions{}.smooth_angle_deg);
+  ToneRenderer r(mesh);
   const ToneImage img = r.render(cam, {1, 0, 0});  // from screen-right
   EXPECT_GT(img.at(100, 64), 180);
   EXPECT_GT(img.at(100, 64), img.at(80, 64));

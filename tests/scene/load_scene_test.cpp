@@ -92,11 +92,11 @@ TEST(load_scene, full_scene_round_trips) {
   EXPECT_DOUBLE_EQ(s.camera.far_plane, 100.0);
   EXPECT_EQ(s.camera.width, 640);
   EXPECT_EQ(s.camera.height, 480);
-  expect_near(s.light_dir, {0, 0, 1});
-  EXPECT_EQ(s.lines.kinds, EdgeKind::Silhouette | EdgeKind::Crease);
-  EXPECT_DOUBLE_EQ(s.lines.crease_angle_deg, 45.0);
-  EXPECT_DOUBLE_EQ(s.id_scale, 2.0);
-  EXPECT_EQ(s.output.patterns,
+  expect_near(s.frame.light_dir, {0, 0, 1});
+  EXPECT_EQ(s.frame.detect.kinds, EdgeKind::Silhouette | EdgeKind::Crease);
+  EXPECT_DOUBLE_EQ(s.frame.detect.crease_angle_deg, 45.0);
+  EXPECT_DOUBLE_EQ(s.frame.id_scale, 2.0);
+  EXPECT_EQ(s.output.patterns(),
             (std::vector<std::string>{"out/x.svg", "out/x.png", "frames/f-####.pdf"}));
 }
 
@@ -114,11 +114,11 @@ TEST(load_scene, defaults_without_optional_elements) {
   EXPECT_EQ(s.meshes[0].transform, glm::dmat4(1.0));
   EXPECT_EQ(s.camera.width, d.camera.width);
   EXPECT_EQ(s.camera.height, d.camera.height);
-  EXPECT_EQ(s.lines.kinds, EdgeKind::All);
-  EXPECT_DOUBLE_EQ(s.lines.crease_angle_deg, d.lines.crease_angle_deg);
-  EXPECT_DOUBLE_EQ(s.id_scale, 1.0);
-  EXPECT_TRUE(s.output.patterns.empty());
-  expect_near(s.light_dir, d.light_dir);
+  EXPECT_EQ(s.frame.detect.kinds, EdgeKind::All);
+  EXPECT_DOUBLE_EQ(s.frame.detect.crease_angle_deg, d.frame.detect.crease_angle_deg);
+  EXPECT_DOUBLE_EQ(s.frame.id_scale, 1.0);
+  EXPECT_TRUE(s.output.patterns().empty());
+  expect_near(s.frame.light_dir, d.frame.light_dir);
 }
 
 TEST(load_scene, orthographic_camera) {
@@ -127,7 +127,7 @@ TEST(load_scene, orthographic_camera) {
     <output name="o" /></inkline>)"));
   EXPECT_TRUE(s.camera.orthographic);
   EXPECT_DOUBLE_EQ(s.camera.ortho_height, 3.0);
-  EXPECT_EQ(s.output.patterns, std::vector<std::string>{"o.svg"});  // svg by default
+  EXPECT_EQ(s.output.patterns(), std::vector<std::string>{"o.svg"});  // svg by default
 }
 
 TEST(load_scene, is_scene_file_by_extension) {
@@ -148,7 +148,7 @@ TEST(load_scene, samples_load) {
     ++count;
     ASSERT_FALSE(s.meshes.empty());
     EXPECT_TRUE(s.camera_given);
-    EXPECT_FALSE(s.output.patterns.empty());
+    EXPECT_FALSE(s.output.patterns().empty());
     if (fs::exists(samples / "meshes")) {
       EXPECT_TRUE(fs::exists(s.meshes[0].file)) << s.meshes[0].file;
     }
@@ -165,7 +165,7 @@ TEST(load_scene, triceratops_sample_is_the_default_scene) {
   EXPECT_EQ(s.camera.width, 512);
   EXPECT_EQ(s.camera.height, 512);
   EXPECT_TRUE(s.meshes.at(0).fit);
-  EXPECT_EQ(s.output.patterns,
+  EXPECT_EQ(s.output.patterns(),
             (std::vector<std::string>{"inkline-out/triceratops.svg", "inkline-out/triceratops.pdf",
                                       "inkline-out/triceratops.png"}));
 }
@@ -287,17 +287,22 @@ TEST(load_scene, hatch_element) {
   const Scene s = load_scene(write_scene(R"(<inkline><mesh file="m.off"/>
 <hatch enabled="true" density="2.5" min-length="6" steps="7" tolerance="12" wiggle="0.5"/>
 </inkline>)"));
-  EXPECT_TRUE(s.hatch.enabled);
-  EXPECT_EQ(s.hatch.density, 2.5);
-  EXPECT_EQ(s.hatch.min_length_px, 6.0);
-  EXPECT_EQ(s.hatch.steps, 7);
-  EXPECT_EQ(s.hatch.tolerance, 12.0);
-  EXPECT_EQ(s.hatch.wiggle_px, 0.5);
-  // Absent: off, every field unset (HatchOptions' defaults apply).
+  const HatchOptions& h = s.frame.hatch;
+  EXPECT_TRUE(h.enabled);
+  EXPECT_EQ(h.density, 2.5);
+  EXPECT_EQ(h.min_length_px, 6.0);
+  EXPECT_EQ(h.steps, 7);
+  EXPECT_EQ(h.tolerance, 12.0);
+  EXPECT_EQ(h.wiggle_px, 0.5);
+  // Absent attributes: HatchOptions' defaults.
   const Scene d = load_scene(write_scene(R"(<inkline><mesh file="m.off"/><hatch/></inkline>)"));
-  EXPECT_FALSE(d.hatch.enabled);
-  EXPECT_FALSE(d.hatch.density || d.hatch.min_length_px || d.hatch.steps || d.hatch.tolerance ||
-               d.hatch.wiggle_px);
+  const HatchOptions defaults;
+  EXPECT_FALSE(d.frame.hatch.enabled);
+  EXPECT_EQ(d.frame.hatch.density, defaults.density);
+  EXPECT_EQ(d.frame.hatch.min_length_px, defaults.min_length_px);
+  EXPECT_EQ(d.frame.hatch.steps, defaults.steps);
+  EXPECT_EQ(d.frame.hatch.tolerance, defaults.tolerance);
+  EXPECT_EQ(d.frame.hatch.wiggle_px, defaults.wiggle_px);
   // Bad values name the attribute and the element.
   for (const auto& [xml, what] : std::vector<std::pair<std::string, std::string>>{
            {R"(<hatch density="0"/>)", "attribute 'density' of <hatch>"},

@@ -127,17 +127,17 @@ double hausdorff(const std::vector<Stroke>& a, const std::vector<Stroke>& b) {
 }
 
 void check_presets(const TestScene& s, const std::string& scene_name) {
-  IdRenderer ids(s.g);
-  const FrameResult plain = render_frame(s.g, ids, s.cam, FrameOptions{});
-  ASSERT_FALSE(plain.frame.layers.at(0).strokes.empty());
+  SceneRenderers renderers(s.g, FrameOptions{});
+  const FrameResult plain = render_frame(s.g, s.cam, FrameOptions{}, renderers);
+  ASSERT_FALSE(plain.frame.find(LayerKind::Lines)->strokes.empty());
   for (const std::string& name : style_preset_names()) {
     SCOPED_TRACE(scene_name + " / " + name);
     FrameOptions opt;
     opt.style.enabled = true;
     opt.style.styles = style_preset(name);
-    const FrameResult r = render_frame(s.g, ids, s.cam, opt);
+    const FrameResult r = render_frame(s.g, s.cam, opt, renderers);
     EXPECT_GE(r.stats.get_ms("stylize"), 0.0);
-    const auto& strokes = r.frame.layers.at(0).strokes;
+    const auto& strokes = r.frame.find(LayerKind::Lines)->strokes;
     ASSERT_FALSE(strokes.empty());
     const SvgPaths c = svg_paths(r.frame, scene_name + "-" + name);
     EXPECT_EQ(c.other, 0);
@@ -146,16 +146,17 @@ void check_presets(const TestScene& s, const std::string& scene_name) {
       EXPECT_EQ(c.stroked, 0);
       // --clean-outlines: every outline polygon simple (CGAL, geom::polygon_is_simple).
       opt.style.clean_outlines = true;
-      const FrameResult clean = render_frame(s.g, ids, s.cam, opt);
+      const FrameResult clean = render_frame(s.g, s.cam, opt, renderers);
+      const std::vector<Stroke>& clean_strokes = clean.frame.find(LayerKind::Lines)->strokes;
       int not_simple = 0;
-      for (const Stroke& st : clean.frame.layers.at(0).strokes)
+      for (const Stroke& st : clean_strokes)
         not_simple += st.paint == Paint::Fill && !geom::polygon_is_simple(st.points);
-      EXPECT_EQ(not_simple, 0) << "of " << clean.frame.layers.at(0).strokes.size();
+      EXPECT_EQ(not_simple, 0) << "of " << clean_strokes.size();
     } else {
       EXPECT_GT(c.stroked, 0);
       EXPECT_EQ(c.filled, 0);
       const double tol = opt.style.styles.silhouette.wiggle_amplitude_px + 0.5;
-      EXPECT_LE(hausdorff(strokes, plain.frame.layers.at(0).strokes), tol);
+      EXPECT_LE(hausdorff(strokes, plain.frame.find(LayerKind::Lines)->strokes), tol);
     }
   }
 }

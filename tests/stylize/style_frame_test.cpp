@@ -29,7 +29,6 @@ TEST(style_frame, distance_cue_doubles_when_4x_closer) {
   const StyleFrame far = style_frame(g, camera_at(8.0));
   const StyleFrame near = style_frame(g, camera_at(2.0));
   ASSERT_EQ(far.meshes.size(), 1u);
-  EXPECT_DOUBLE_EQ(far.meshes[0].px_per_unit, far.meshes[0].px_per_unit_initial);
   EXPECT_NEAR(near.meshes[0].px_per_unit / far.meshes[0].px_per_unit, 4.0, 1e-9);
   EXPECT_NEAR(distance_cue_factor(near.meshes[0].px_per_unit, far.meshes[0].px_per_unit), 2.0, 1e-9);
 }

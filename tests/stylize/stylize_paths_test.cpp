@@ -38,7 +38,7 @@ double distance_to(const std::vector<glm::dvec2>& line, glm::dvec2 q) {
 TEST(stylize_path, plain_style_is_the_input_polyline) {
   std::vector<Stroke> out;
   const Path p = line_path({{1, 2}, {5, 2}, {5, 9}});
-  stylize_path(p, Style{}, nullptr, false, out);
+  stylize_path(p, Style{}, nullptr, nullptr, false, out);
   ASSERT_EQ(out.size(), 1u);
   EXPECT_EQ(out[0].points, p.points);
   EXPECT_EQ(out[0].paint, Paint::Stroke);
@@ -51,7 +51,7 @@ TEST(stylize_path, two_vertex_outline_is_a_rectangle) {
   s.mode = StrokeMode::Outline;
   s.width_px = 4.0;
   std::vector<Stroke> out;
-  stylize_path(line_path({{0, 0}, {10, 0}}), s, nullptr, false, out);
+  stylize_path(line_path({{0, 0}, {10, 0}}), s, nullptr, nullptr, false, out);
   ASSERT_EQ(out.size(), 1u);
   EXPECT_EQ(out[0].paint, Paint::Fill);
   EXPECT_TRUE(out[0].closed);
@@ -62,9 +62,9 @@ TEST(stylize_path, degenerate_paths_make_no_stroke) {
   Style s;
   s.mode = StrokeMode::Outline;
   std::vector<Stroke> out;
-  stylize_path(line_path({{3, 3}, {3, 3}, {3, 3}}), s, nullptr, false, out);
-  stylize_path(line_path({{3, 3}}), s, nullptr, false, out);
-  stylize_path(line_path({}), s, nullptr, false, out);
+  stylize_path(line_path({{3, 3}, {3, 3}, {3, 3}}), s, nullptr, nullptr, false, out);
+  stylize_path(line_path({{3, 3}}), s, nullptr, nullptr, false, out);
+  stylize_path(line_path({}), s, nullptr, nullptr, false, out);
   EXPECT_TRUE(out.empty());
 }
 
@@ -75,7 +75,7 @@ TEST(stylize_path, extension_taper_adds_round_caps_beyond_the_ends) {
   s.taper = TaperMode::Extend;
   s.taper_length_px = 1.0;
   std::vector<Stroke> out;
-  stylize_path(line_path({{0, 0}, {10, 0}}), s, nullptr, false, out);
+  stylize_path(line_path({{0, 0}, {10, 0}}), s, nullptr, nullptr, false, out);
   ASSERT_EQ(out.size(), 1u);
   double xmin = 1e9, xmax = -1e9;
   for (auto q : out[0].points) {
@@ -95,7 +95,7 @@ TEST(stylize_path, inside_taper_thins_to_a_point) {
   s.taper = TaperMode::Inside;
   s.taper_length_px = 5.0;
   std::vector<Stroke> out;
-  stylize_path(line_path({{0, 0}, {20, 0}}), s, nullptr, false, out);
+  stylize_path(line_path({{0, 0}, {20, 0}}), s, nullptr, nullptr, false, out);
   ASSERT_EQ(out.size(), 1u);
   double ymax = 0;
   for (auto q : out[0].points) ymax = std::max(ymax, q.y);
@@ -113,8 +113,8 @@ TEST(stylize_path, wiggle_stays_within_amplitude_and_is_deterministic) {
     if (pattern) s.wiggle_pattern = {{0.0, 0.0}, {1.0, 0.5}, {-1.0, -0.5}, {0.3, 0.0}};
     const Path p = line_path({{0, 0}, {100, 0}, {100, 60}});
     std::vector<Stroke> a, b;
-    stylize_path(p, s, nullptr, false, a);
-    stylize_path(p, s, nullptr, false, b);
+    stylize_path(p, s, nullptr, nullptr, false, a);
+    stylize_path(p, s, nullptr, nullptr, false, b);
     ASSERT_EQ(a.size(), 1u);
     EXPECT_EQ(a[0].points, b[0].points);  // same content, same seed, same stroke
     EXPECT_TRUE(a[0].cubic);
@@ -127,7 +127,7 @@ TEST(stylize_path, wiggle_stays_within_amplitude_and_is_deterministic) {
     Path q = p;
     q.points[0].y += 0.5;
     std::vector<Stroke> c;
-    stylize_path(q, s, nullptr, false, c);
+    stylize_path(q, s, nullptr, nullptr, false, c);
     EXPECT_NE(c[0].points[3], a[0].points[3]);
   }
 }
@@ -140,7 +140,7 @@ TEST(stylize_path, fade_cuts_the_outline_into_bands_of_falling_alpha) {
   s.max_bands = 4;
   s.min_band_px = 1.0;
   std::vector<Stroke> out;
-  stylize_path(line_path({{0, 0}, {40, 0}}), s, nullptr, false, out);
+  stylize_path(line_path({{0, 0}, {40, 0}}), s, nullptr, nullptr, false, out);
   ASSERT_EQ(out.size(), 4u);
   for (int b = 0; b < 4; ++b) {
     EXPECT_NEAR(out[b].color.a, 1.0 - 0.8 * (b + 0.5) / 4, 1e-12);
@@ -158,7 +158,7 @@ TEST(stylize_path, texture_profile_sets_band_alpha) {
   s.max_bands = 2;
   s.min_band_px = 1.0;
   std::vector<Stroke> out;
-  stylize_path(line_path({{0, 0}, {10, 0}}), s, nullptr, false, out);
+  stylize_path(line_path({{0, 0}, {10, 0}}), s, nullptr, nullptr, false, out);
   ASSERT_EQ(out.size(), 2u);
   EXPECT_NEAR(out[0].color.a, 0.75, 1e-12);
   EXPECT_NEAR(out[1].color.a, 0.25, 1e-12);
@@ -171,9 +171,9 @@ TEST(stylize_path, depth_cue_widens_the_front) {
   s.depth_cue = 0.5;
   Path p = line_path({{0, 0}, {10, 0}});
   p.depth = {0.1, 0.9};
-  MeshCue cue{0.1, 0.9, 1.0, 1.0};
+  MeshCue cue{0.1, 0.9, 1.0};
   std::vector<Stroke> out;
-  stylize_path(p, s, &cue, false, out);
+  stylize_path(p, s, &cue, &cue, false, out);
   ASSERT_EQ(out.size(), 1u);
   // Rib at x = 0 (front): 1 * 1.5; at x = 10 (back): 1 * 0.5.
   double y0 = 0, y10 = 0;
@@ -191,10 +191,10 @@ TEST(stylize_path, closed_path_outline_is_a_ring_and_clean_pieces_are_simple) {
   s.width_px = 3.0;
   const Path ring = line_path({{0, 0}, {30, 0}, {30, 30}, {0, 30}}, true);
   std::vector<Stroke> plain, clean;
-  stylize_path(ring, s, nullptr, false, plain);
+  stylize_path(ring, s, nullptr, nullptr, false, plain);
   ASSERT_EQ(plain.size(), 1u);
   EXPECT_FALSE(geom::polygon_is_simple(plain[0].points));  // touches itself at the seam
-  stylize_path(ring, s, nullptr, true, clean);
+  stylize_path(ring, s, nullptr, nullptr, true, clean);
   ASSERT_GE(clean.size(), 2u);
   for (const Stroke& st : clean) EXPECT_TRUE(geom::polygon_is_simple(st.points));
 }
@@ -223,7 +223,7 @@ TEST(stylize_paths, style_per_mesh_and_kind) {
                              line_path({{0, 0}, {5, 0}})};
   paths[1].kind = EdgeKind::Crease;
   paths[2].mesh = 1;
-  const std::vector<Stroke> out = stylize_paths(paths, StyleFrame{}, opt);
+  const std::vector<Stroke> out = stylize_paths(paths, StyleFrame{}, StyleFrame{}, opt);
   ASSERT_EQ(out.size(), 3u);
   EXPECT_DOUBLE_EQ(out[0].width, 1.5);
   EXPECT_DOUBLE_EQ(out[1].width, 0.5);

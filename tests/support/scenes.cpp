@@ -36,8 +36,8 @@ Camera look_at(const MeshGeometry& g, glm::dvec3 eye, glm::dvec3 target, int wid
 }
 
 FrameResult render(const MeshGeometry& g, const Camera& cam, const FrameOptions& opt) {
-  IdRenderer ids(g);
-  return render_frame(g, ids, cam, opt);
+  SceneRenderers renderers(g, opt);
+  return render_frame(g, cam, opt, renderers);
 }
 
 std::unique_ptr<MeshGeometry> sample_geometry(const std::string& name) {

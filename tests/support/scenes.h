@@ -6,9 +6,10 @@
 #include <vector>
 
 #include "core/camera.h"
-#include "core/mesh.h"
+#include "scene/mesh.h"
 #include "core/mesh_geometry.h"
 #include "pipeline/render_frame.h"
+#include "raster/scene_renderers.h"
 
 namespace inkline::test {
 
@@ -24,7 +25,7 @@ MeshGeometry geometry_of(const std::vector<Placed>& meshes);
 Camera look_at(const MeshGeometry& g, glm::dvec3 eye, glm::dvec3 target = glm::dvec3(0.0),
                int width = 512, int height = 512, double fovy_deg = 35.0);
 
-/// detect -> ID image -> visible segments, as render_frame runs them.
+/// One frame as the CLI renders it, with renderers made for opt.
 FrameResult render(const MeshGeometry& g, const Camera& cam, const FrameOptions& opt = {});
 
 /// A sample mesh from samples/meshes (fitted), or an empty optional-like null when the

@@ -9,6 +9,7 @@
 
 #include <glm/gtc/constants.hpp>
 
+#include "core/math.h"
 #include "export/svg_diff.h"
 #include "pipeline/prepare_scene.h"
 #include "pipeline/render_frame.h"
@@ -82,7 +83,7 @@ TEST(exact_visibility, sphere_outline_is_the_analytic_circle) {
   for (glm::dvec2 p : samples(segs))
     ASSERT_NEAR(glm::length(p - glm::dvec2(256.0)), R, kAnalyticTolPx) << p.x << "," << p.y;
   // All of the circle is drawn (chords of a polygon are a little shorter than the arc).
-  EXPECT_NEAR(total_length(segs), 2 * glm::pi<double>() * R, 0.01 * 2 * glm::pi<double>() * R);
+  EXPECT_NEAR(total_length(segs), 2 * kPi * R, 0.01 * 2 * kPi * R);
   for (const Segment& s : segs) EXPECT_EQ(s.kind, EdgeKind::Silhouette);
 }
 
@@ -110,9 +111,9 @@ TEST(exact_visibility, two_spheres_front_hides_back_outline) {
   // Visible arc of B: outside disk A. The circles meet where |p - ca| = r on circle B:
   // the arc of B inside A spans 2 phi at cb, cos(phi) = (d / 2) / r.
   const double dist = 0.45 * px, phi = std::acos(dist / 2 / r);
-  const double visible_b = (2 * glm::pi<double>() - 2 * phi) * r;
+  const double visible_b = (2 * kPi - 2 * phi) * r;
   EXPECT_NEAR(on_b, visible_b, 0.01 * visible_b + 2.0);
-  EXPECT_NEAR(total_length(segs) - on_b, 2 * glm::pi<double>() * r, 0.01 * 2 * glm::pi<double>() * r);
+  EXPECT_NEAR(total_length(segs) - on_b, 2 * kPi * r, 0.01 * 2 * kPi * r);
 }
 
 TEST(exact_visibility, tilted_torus_outline_is_offset_of_projected_centre_circle) {
@@ -126,7 +127,7 @@ TEST(exact_visibility, tilted_torus_outline_is_offset_of_projected_centre_circle
   std::vector<glm::dvec2> ellipse;
   const glm::dmat4 vp = cam.view_projection();
   for (int i = 0; i < 20000; ++i) {
-    const double a = 2 * glm::pi<double>() * i / 20000;
+    const double a = 2 * kPi * i / 20000;
     ellipse.push_back(glm::dvec2(project_to_image(vp, {R * std::cos(a), R * std::sin(a), 0}, 256, 256)));
   }
   const double r_px = r * 256 / 1.2;
@@ -143,7 +144,7 @@ TEST(exact_visibility, tilted_torus_outline_is_offset_of_projected_centre_circle
   double outer_len = 0;
   for (size_t i = 0; i < ellipse.size(); ++i)
     outer_len += glm::length(ellipse[(i + 1) % ellipse.size()] - ellipse[i]);
-  outer_len += 2 * glm::pi<double>() * r_px;  // offset curve of a convex curve: L + 2πr
+  outer_len += 2 * kPi * r_px;  // offset curve of a convex curve: L + 2πr
   EXPECT_NEAR(outer, outer_len, 0.01 * outer_len);
   EXPECT_GT(total_length(segs), outer_len * 1.2);  // some of the inner outline is drawn
 }
@@ -194,7 +195,6 @@ TEST(exact_visibility, matches_id_image_at_id_scale_4_on_triceratops) {
   s.meshes.push_back(fitted_mesh(file));
   s.camera_given = true;
   const PreparedScene scene = prepare_scene(s);
-  IdRenderer ids(scene.geometry);
   FrameOptions ex, id4;
   ex.visibility_mode = VisibilityMode::Exact;
   id4.id_scale = 4;
@@ -203,8 +203,9 @@ TEST(exact_visibility, matches_id_image_at_id_scale_4_on_triceratops) {
     for (const Segment& sg : segs) l.push_back({sg.a, sg.b});
     return l;
   };
-  const auto a = lines(render_frame(scene.geometry, ids, scene.camera, id4).segments);
-  const auto b = lines(render_frame(scene.geometry, ids, scene.camera, ex).segments);
+  SceneRenderers renderers(scene.geometry, id4);
+  const auto a = lines(render_frame(scene.geometry, scene.camera, id4, renderers).segments);
+  const auto b = lines(render_frame(scene.geometry, scene.camera, ex, renderers).segments);
   const DiffResult d = diff_polylines(a, b, {1.0});
   EXPECT_GE(d.f1, 0.99) << "precision " << d.precision << " recall " << d.recall;
 }

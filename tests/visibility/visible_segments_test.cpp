@@ -6,6 +6,7 @@
 #include <map>
 #include <set>
 
+#include "core/math.h"
 #include "scene/procedural_mesh.h"
 #include "support/scenes.h"
 
@@ -14,7 +15,6 @@ using namespace inkline::test;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // Image-space circle that a sphere of radius r at distance d projects to, for a camera
 // looking at its centre: radius = tan(asin(r / d)) / tan(fovy / 2) * H / 2.

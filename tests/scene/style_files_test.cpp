@@ -1,5 +1,5 @@
-// Presets and the pattern / texture file readers.
-#include "stylize/style.h"
+// The files a <style> names: wiggle patterns and texture profiles (docs/styles.md, "File formats").
+#include "scene/style_files.h"
 
 #include <filesystem>
 #include <fstream>
@@ -13,22 +13,12 @@ using namespace inkline;
 namespace {
 
 std::string write_tmp(const std::string& name, const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() / ("inkline-style-test-" + name);
+  const auto path = std::filesystem::temp_directory_path() / ("inkline-style-files-test-" + name);
   std::ofstream(path, std::ios::binary) << text;
   return path.string();
 }
 
 }  // namespace
-
-TEST(style_preset, every_name_is_known_and_modes_as_documented) {
-  for (const auto& name : style_preset_names()) EXPECT_EQ(style_preset(name).silhouette.name, name);
-  EXPECT_EQ(style_preset("ink").silhouette.mode, StrokeMode::Outline);
-  EXPECT_EQ(style_preset("brush").silhouette.mode, StrokeMode::Outline);
-  EXPECT_EQ(style_preset("sketchy").silhouette.mode, StrokeMode::Centerline);
-  EXPECT_EQ(style_preset("technical").silhouette.mode, StrokeMode::Centerline);
-  EXPECT_LT(style_preset("ink").crease.width_px, style_preset("ink").silhouette.width_px);
-  EXPECT_THROW(style_preset("charcoal"), InputError);
-}
 
 TEST(read_wiggle_pattern, pairs_and_single_offsets) {
   const auto p = read_wiggle_pattern(write_tmp("w.txt", "# d w\n0 0\n0.5 -0.25\n\n-1  # only d\n"));

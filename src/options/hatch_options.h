@@ -3,15 +3,21 @@
 // defaults below are inkline's, chosen on the triceratops at 640×480 (docs/pipeline.md).
 #include <cstddef>
 
-#include <glm/glm.hpp>
-
-#include "raster/tone_image.h"
-
 namespace inkline {
+
+/// The tone image (pen-and-ink paper §3(2)): how the model is lit and shaded.
+struct ToneOptions {
+  /// Tone = 255 · (ambient + (1 − ambient) · max(0, n·l) · lit): the paper's "rendering the
+  /// models" with a plain Lambert term; 0 gives black shadows.
+  double ambient = 0.0;          // [0, 1]
+  bool shadows = true;           // cast shadows (shadow map)
+  int shadow_map_px = 2048;      // side of the square shadow map [px]
+  /// Faces within this dihedral angle share smooth vertex normals; sharper edges stay creased.
+  double smooth_angle_deg = 60.0;
+};
 
 struct HatchOptions {
   bool enabled = false;                 // --hatch
-  glm::dvec3 light_dir{-1.0, -2.0, 2.0}; // world direction towards the infinite light (Scene::light_dir)
   ToneOptions tone;                     // tone image: ambient, shadow map
 
   /// The paper's density parameter: small → strokes spread sparsely, large → densely packed.

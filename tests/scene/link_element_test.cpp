@@ -1,4 +1,4 @@
-// The scene file's <link> element (docs/scene-format.md) sets LinkOptions.
+// The scene file's <link> element (docs/scene-format.md) sets FrameOptions::link.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -20,25 +20,25 @@ std::string write_scene(const std::string& dir, const std::string& link) {
 
 }  // namespace
 
-TEST(scene_link, attributes_set_the_options) {
+TEST(link_element, attributes_set_the_options) {
   const std::string dir = test::fresh_dir("scene-link");
   const Scene s = load_scene(write_scene(dir, "<link mode=\"naive\" angle=\"30\" gap=\"1.5\" merge-angle=\"2\" absorb=\"0\" smooth=\"0.5\"/>"));
-  EXPECT_EQ(s.link.mode, LinkMode::Naive);
-  EXPECT_EQ(s.link.max_angle_deg, 30.0);
-  EXPECT_EQ(s.link.max_gap_px, 1.5);
-  EXPECT_EQ(s.link.merge_angle_deg, 2.0);
-  EXPECT_EQ(s.link.smooth_px, 0.5);
-  EXPECT_EQ(s.link.absorb_px, 0.0);
+  EXPECT_EQ(s.frame.link.mode, LinkMode::Naive);
+  EXPECT_EQ(s.frame.link.max_angle_deg, 30.0);
+  EXPECT_EQ(s.frame.link.max_gap_px, 1.5);
+  EXPECT_EQ(s.frame.link.merge_angle_deg, 2.0);
+  EXPECT_EQ(s.frame.link.smooth_px, 0.5);
+  EXPECT_EQ(s.frame.link.absorb_px, 0.0);
   const Scene d = load_scene(write_scene(dir, ""));
-  EXPECT_EQ(d.link.mode, LinkMode::Hybrid);
-  EXPECT_EQ(d.link.max_angle_deg, 45.0);
-  EXPECT_EQ(d.link.max_gap_px, 2.0);
-  EXPECT_EQ(d.link.merge_angle_deg, 1.0);
-  EXPECT_EQ(d.link.smooth_px, 0.0);
-  EXPECT_EQ(d.link.absorb_px, 1.0);
+  EXPECT_EQ(d.frame.link.mode, LinkMode::Hybrid);
+  EXPECT_EQ(d.frame.link.max_angle_deg, 45.0);
+  EXPECT_EQ(d.frame.link.max_gap_px, 2.0);
+  EXPECT_EQ(d.frame.link.merge_angle_deg, 1.0);
+  EXPECT_EQ(d.frame.link.smooth_px, 0.0);
+  EXPECT_EQ(d.frame.link.absorb_px, 1.0);
 }
 
-TEST(scene_link, bad_values_name_the_attribute) {
+TEST(link_element, bad_values_name_the_attribute) {
   const std::string dir = test::fresh_dir("scene-link-bad");
   for (const char* bad : {"<link mode=\"fancy\"/>", "<link angle=\"200\"/>", "<link gap=\"-1\"/>", "<link absorb=\"-0.5\"/>",
                           "<link colour=\"red\"/>"}) {

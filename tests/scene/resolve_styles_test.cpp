@@ -1,5 +1,5 @@
 // <style> definitions and per-mesh / per-kind choices in scene files.
-#include "stylize/scene_styles.h"
+#include "scene/resolve_styles.h"
 
 #include <filesystem>
 #include <fstream>
@@ -27,7 +27,7 @@ std::string scene_file(const std::string& name, const std::string& body) {
 
 }  // namespace
 
-TEST(scene_styles, definitions_and_choices) {
+TEST(resolve_styles, definitions_and_choices) {
   const Scene s = load_scene(scene_file("s.xml",
       "<style name=\"pen\" preset=\"ink\" width=\"3\" depth-cue=\"0.2\" color=\"1,0,0\"/>\n"
       "<style name=\"wob\" mode=\"centerline\" wiggle-amplitude=\"1.5\" wiggle-file=\"wiggle.txt\" "
@@ -45,18 +45,18 @@ TEST(scene_styles, definitions_and_choices) {
   EXPECT_EQ(wob.texture_alpha, (std::vector<double>{1, 0.5, 0}));
   EXPECT_EQ(wob.flare, FlareMode::Symmetric);
 
-  const StyleOptions o = scene_style_options(s);
+  const StyleOptions o = resolve_styles(s);
   EXPECT_TRUE(o.enabled);
   EXPECT_EQ(o.style_for(0, EdgeKind::Silhouette).name, "pen");
   EXPECT_EQ(o.style_for(0, EdgeKind::Crease).name, "technical");
   EXPECT_EQ(o.style_for(1, EdgeKind::Silhouette).name, "wob");
 }
 
-TEST(scene_styles, errors_name_the_problem) {
+TEST(resolve_styles, errors_name_the_problem) {
   EXPECT_THROW(load_scene(scene_file("e1.xml", "<style name=\"wob\" mode=\"dots\"/>\n")), InputError);
   EXPECT_THROW(load_scene(scene_file("e2.xml", "<style name=\"wob\" depth-cue=\"2\"/>\n")), InputError);
   EXPECT_THROW(load_scene(scene_file("e3.xml", "<style name=\"wob\" preset=\"oil\"/>\n")), InputError);
   EXPECT_THROW(load_scene(scene_file("e4.xml", "<style name=\"wob\" shade=\"1\"/>\n")), InputError);
   // mesh b names "wob", which is not defined here.
-  EXPECT_THROW(scene_style_options(load_scene(scene_file("e5.xml", ""))), InputError);
+  EXPECT_THROW(resolve_styles(load_scene(scene_file("e5.xml", ""))), InputError);
 }

@@ -1,4 +1,4 @@
-#include "stylize/scene_styles.h"
+#include "scene/resolve_styles.h"
 
 #include <algorithm>
 
@@ -13,8 +13,8 @@ const KindStyles& named(const Scene& scene, const std::string& name) {
   const auto& names = style_preset_names();
   if (std::find(names.begin(), names.end(), name) == names.end())
     throw InputError(scene.source, "unknown style '" + name +
-                                       "' (define it with <style name=…> or use a preset: "
-                                       "ink, brush, sketchy, technical)");
+                                       "' (define it with <style name=…> or use a preset: " +
+                                       style_preset_list() + ")");
   auto [it, fresh] = presets.try_emplace(name);
   if (fresh) it->second = style_preset(name);
   return it->second;
@@ -35,15 +35,27 @@ KindStyles apply(const Scene& scene, const StyleChoice& choice, KindStyles base)
 
 }  // namespace
 
-StyleOptions scene_style_options(const Scene& scene) {
+StyleOptions resolve_styles(const Scene& scene) {
   StyleOptions opt;
-  opt.enabled = any_choice(scene.lines.style);
-  opt.styles = apply(scene, scene.lines.style, opt.styles);
+  opt.clean_outlines = scene.frame.style.clean_outlines;
+  opt.enabled = any_choice(scene.line_styles);
+  opt.styles = apply(scene, scene.line_styles, opt.styles);
   for (size_t m = 0; m < scene.meshes.size(); ++m) {
     if (!any_choice(scene.meshes[m].style)) continue;
     opt.enabled = true;
     opt.per_mesh[uint32_t(m)] = apply(scene, scene.meshes[m].style, opt.styles);
   }
+  if (!scene.style_preset.empty()) {  // --style: the preset for every mesh and kind
+    opt.enabled = true;
+    opt.styles = style_preset(scene.style_preset);
+    opt.per_mesh.clear();
+  }
+  return opt;
+}
+
+FrameOptions frame_options(const Scene& scene) {
+  FrameOptions opt = scene.frame;
+  opt.style = resolve_styles(scene);
   return opt;
 }
 

@@ -1,4 +1,4 @@
-#include "raster/id_image.h"
+#include "raster/gl_id_rasterizer.h"
 
 #include <algorithm>
 #include <bit>
@@ -37,22 +37,27 @@ static_assert(std::endian::native == std::endian::little,
 
 }  // namespace
 
-struct IdRenderer::Impl {
-  GLuint program = 0, vao = 0, positions = 0, face_indices = 0, edge_indices = 0;
+struct GlIdRasterizer::Impl {
+  std::unique_ptr<gl::Program> program;
+  GLuint vao = 0, positions = 0, face_indices = 0, edge_indices = 0;
   GLint mvp_loc = -1, base_loc = -1;
   glm::dvec3 origin{0.0};  // positions are uploaded relative to this point (precision)
   gl::Framebuffer fbo;
   size_t n_faces = 0;
+  std::vector<glm::uvec2> edge_vertices;  // v0, v1 of each MeshGeometry edge
+  std::vector<uint32_t> lines;            // scratch: the feature lines' vertex indices
 };
 
-IdRenderer::IdRenderer(const MeshGeometry& g) : impl_(std::make_unique<Impl>()) {
+GlIdRasterizer::GlIdRasterizer(const MeshGeometry& g) : impl_(std::make_unique<Impl>()) {
   shared_gl_context().make_current();
   Impl& m = *impl_;
-  m.program = gl::make_program(kVertexShader, kFragmentShader);
-  m.mvp_loc = glGetUniformLocation(m.program, "mvp");
-  m.base_loc = glGetUniformLocation(m.program, "base");
+  m.program = std::make_unique<gl::Program>(kVertexShader, kFragmentShader);
+  m.mvp_loc = m.program->uniform("mvp");
+  m.base_loc = m.program->uniform("base");
   m.origin = (g.bbox_min + g.bbox_max) * 0.5;
   m.n_faces = g.n_faces();
+  m.edge_vertices.reserve(g.edges.size());
+  for (const MeshEdge& e : g.edges) m.edge_vertices.emplace_back(e.v0, e.v1);
 
   std::vector<float> xyz;
   xyz.reserve(g.positions.size() * 3);
@@ -82,25 +87,26 @@ IdRenderer::IdRenderer(const MeshGeometry& g) : impl_(std::make_unique<Impl>()) 
   warm_up.far_plane = 10.0;
   std::vector<FeatureEdge> one_line;
   if (!g.edges.empty()) one_line.push_back({0, EdgeKind::Silhouette});
-  render(warm_up, g, one_line, 1.0);
+  render(warm_up, one_line, 1.0);
 }
 
-IdRenderer::~IdRenderer() {
+GlIdRasterizer::~GlIdRasterizer() {
   try {
     shared_gl_context().make_current();
   } catch (...) {
-    return;  // no context left to free the buffers in
+    (void)impl_.release();  // no context left to free its objects in: leave them
+    return;
   }
   Impl& m = *impl_;
   glDeleteBuffers(1, &m.positions);
   glDeleteBuffers(1, &m.face_indices);
   glDeleteBuffers(1, &m.edge_indices);
   glDeleteVertexArrays(1, &m.vao);
-  glDeleteProgram(m.program);
+  m.program.reset();
 }
 
-IdImage IdRenderer::render(const Camera& cam, const MeshGeometry& g,
-                           const std::vector<FeatureEdge>& features, double id_scale) {
+IdImage GlIdRasterizer::render(const Camera& cam, const std::vector<FeatureEdge>& features,
+                               double id_scale) {
   GlContext& context = shared_gl_context();
   context.make_current();
   Impl& m = *impl_;
@@ -119,13 +125,11 @@ IdImage IdRenderer::render(const Camera& cam, const MeshGeometry& g,
   m.fbo.bind();
   gl::set_exact_state();
   glDisable(GL_LINE_SMOOTH);
-  glClearColor(0, 0, 0, 0);
-  glClearDepth(1.0);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  gl::Framebuffer::clear(glm::vec4(0.0f));
 
   const glm::dmat4 mvp = cam.view_projection() * glm::translate(glm::dmat4(1.0), m.origin);
   const glm::mat4 mvp_f(mvp);
-  glUseProgram(m.program);
+  m.program->use();
   glUniformMatrix4fv(m.mvp_loc, 1, GL_FALSE, glm::value_ptr(mvp_f));
   glBindVertexArray(m.vao);
 
@@ -140,11 +144,11 @@ IdImage IdRenderer::render(const Camera& cam, const MeshGeometry& g,
 
   // Feature edges, 1 px lines.
   if (!features.empty()) {
-    std::vector<uint32_t> lines;
-    lines.reserve(features.size() * 2);
+    std::vector<uint32_t>& lines = m.lines;
+    lines.clear();
     for (const FeatureEdge& f : features) {
-      lines.push_back(g.edges[f.edge].v0);
-      lines.push_back(g.edges[f.edge].v1);
+      lines.push_back(m.edge_vertices[f.edge].x);
+      lines.push_back(m.edge_vertices[f.edge].y);
     }
     glDepthFunc(GL_LEQUAL);
     glLineWidth(1.0f);
@@ -156,15 +160,8 @@ IdImage IdRenderer::render(const Camera& cam, const MeshGeometry& g,
   }
   glBindVertexArray(0);
 
-  // Read back, flipping GL's bottom-up rows into image space (row 0 at the top).
-  std::vector<uint32_t> bottom_up(size_t(img.width) * size_t(img.height));
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, img.width, img.height, GL_RGBA, GL_UNSIGNED_BYTE, bottom_up.data());
+  img.ids = gl::read_words_top_down(img.width, img.height);
   gl::check("drawing the ID image");
-  img.ids.resize(bottom_up.size());
-  for (int y = 0; y < img.height; ++y)
-    std::copy_n(bottom_up.begin() + ptrdiff_t(size_t(img.height - 1 - y) * size_t(img.width)),
-                img.width, img.ids.begin() + ptrdiff_t(size_t(y) * size_t(img.width)));
   return img;
 }
 

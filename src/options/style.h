@@ -1,7 +1,8 @@
 #pragma once
 // Artistic stroke styles (hybrid paper §6): what a stroke looks like, as a mix of the
 // paper's operations (width, taper, flare, wiggle, alpha fade, texture, depth and distance
-// cues), chosen per mesh and per line kind. Plain data; see docs/styles.md.
+// cues), chosen per mesh and per line kind, and the presets. Plain data; see docs/styles.md.
+// The files a style names (wiggle pattern, texture) are read by scene/style_files.h.
 #include <cstdint>
 #include <map>
 #include <string>
@@ -102,24 +103,14 @@ struct StyleOptions {
   const Style& style_for(uint32_t mesh, EdgeKind kind) const;
 };
 
-/// The names --style and <style preset> take: "ink", "brush", "sketchy", "technical".
+/// The names --style and <style preset> take, from the one list of presets: "ink", "brush",
+/// "sketchy", "technical".
 const std::vector<std::string>& style_preset_names();
+/// The same names joined for messages: "ink, brush, sketchy, technical".
+std::string style_preset_list();
 
 /// The preset of that name (per kind: creases are drawn thinner than silhouettes), or
 /// throws InputError naming the known presets.
 KindStyles style_preset(const std::string& name);
-
-/// Reads a wiggle pattern file: one "d w" pair per line (or just "d"), '#' comments and
-/// blank lines ignored, |d|, |w| <= 1, at least 2 pairs. Throws InputError naming the file
-/// and line.
-std::vector<glm::dvec2> read_wiggle_pattern(const std::string& path);
-
-/// Reads an alpha profile: a text file of numbers in [0, 1] (one or more per line, '#'
-/// comments), or a PGM image (P2 or P5) whose column means / maxval give the profile
-/// left to right. Throws InputError naming the file.
-std::vector<double> read_texture_profile(const std::string& path);
-
-/// Loads wiggle_file and texture_file (when named and not loaded yet) into the style.
-void load_style_files(Style& s);
 
 }  // namespace inkline

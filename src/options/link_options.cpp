@@ -1,4 +1,4 @@
-#include "link/link_options.h"
+#include "options/link_options.h"
 
 #include <cstring>
 

@@ -1,4 +1,4 @@
-#include "stylize/style.h"
+#include "scene/style_files.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,91 +6,10 @@
 #include <sstream>
 
 #include "core/errors.h"
+#include "core/limits.h"
 
 namespace inkline {
-
-bool Style::needs_resampling() const {
-  return taper == TaperMode::Inside || flare != FlareMode::None || wiggle_amplitude_px > 0.0 ||
-         wiggle_width > 0.0 || depth_cue > 0.0;
-}
-
-const Style& KindStyles::for_kind(EdgeKind k) const {
-  if (any(k & EdgeKind::Silhouette)) return silhouette;
-  if (any(k & EdgeKind::Border)) return border;
-  if (any(k & EdgeKind::Crease)) return crease;
-  return silhouette;
-}
-
-const Style& StyleOptions::style_for(uint32_t mesh, EdgeKind kind) const {
-  const auto it = per_mesh.find(mesh);
-  return (it == per_mesh.end() ? styles : it->second).for_kind(kind);
-}
-
-const std::vector<std::string>& style_preset_names() {
-  static const std::vector<std::string> names = {"ink", "brush", "sketchy", "technical"};
-  return names;
-}
-
 namespace {
-
-// A dry-brush alpha profile for the brush preset: dense at the start, breaking up towards
-// the end (the values of docs/styles/dry-brush.txt).
-const std::vector<double> kDryBrushProfile = {1.0,  1.0,  0.95, 0.9, 1.0,  0.85, 0.9, 0.75,
-                                              0.85, 0.7,  0.8,  0.6, 0.75, 0.55, 0.6, 0.45};
-
-KindStyles make_preset(const std::string& name) {
-  Style s;
-  s.name = name;
-  KindStyles k;
-  if (name == "ink") {
-    // Pen and ink: filled outlines, rounded extension hiding the seams between strokes,
-    // heavier lines in front and on nearer objects.
-    s.mode = StrokeMode::Outline;
-    s.width_px = 2.2;
-    s.taper = TaperMode::Extend;
-    s.taper_length_px = 1.1;  // half the width: a round cap
-    s.depth_cue = 0.4;
-    s.distance_cue = true;
-    k = KindStyles::all(s);
-    k.crease.width_px = 1.2;
-    k.crease.taper_length_px = 0.6;
-  } else if (name == "brush") {
-    // Brush: wide, flared, thinning ends, a little width wiggle, faded and textured.
-    s.mode = StrokeMode::Outline;
-    s.width_px = 4.5;
-    s.taper = TaperMode::Inside;
-    s.taper_length_px = 10.0;
-    s.flare = FlareMode::Symmetric;
-    s.wiggle_amplitude_px = 0.4;
-    s.wiggle_period_px = 30.0;
-    s.wiggle_width = 0.3;
-    s.alpha_fade = 0.35;
-    s.texture_alpha = kDryBrushProfile;
-    s.color = {0.08, 0.06, 0.05, 1.0};
-    k = KindStyles::all(s);
-    k.crease.width_px = 2.5;
-  } else if (name == "sketchy") {
-    // Sketch: thin pencil centerlines that wander by up to 1.2 px.
-    s.mode = StrokeMode::Centerline;
-    s.width_px = 1.0;
-    s.wiggle_amplitude_px = 1.2;
-    s.wiggle_period_px = 25.0;
-    s.color = {0.15, 0.15, 0.15, 0.9};
-    k = KindStyles::all(s);
-    k.crease.width_px = 0.7;
-  } else if (name == "technical") {
-    // Technical pen for plotters: constant-width centerlines, thinner creases.
-    s.mode = StrokeMode::Centerline;
-    s.width_px = 1.2;
-    k = KindStyles::all(s);
-    k.crease.width_px = 0.6;
-  } else {
-    std::string known;
-    for (const auto& n : style_preset_names()) known += (known.empty() ? "" : ", ") + n;
-    throw InputError("unknown style preset '" + name + "' (known: " + known + ")");
-  }
-  return k;
-}
 
 std::string read_all(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -124,8 +43,6 @@ std::vector<std::pair<int, std::vector<double>>> numeric_lines(const std::string
 }
 
 }  // namespace
-
-KindStyles style_preset(const std::string& name) { return make_preset(name); }
 
 std::vector<glm::dvec2> read_wiggle_pattern(const std::string& path) {
   std::vector<glm::dvec2> out;
@@ -162,7 +79,8 @@ std::vector<double> read_texture_profile(const std::string& path) {
       throw InputError(path, std::string("PGM header: bad or missing ") + what);
     };
     const long w = next("width"), h = next("height"), maxval = next("maxval");
-    if (w > 65536 || h > 65536 || maxval > 65535) throw InputError(path, "PGM too large");
+    if (w > limits::kMaxTextureSidePx || h > limits::kMaxTextureSidePx || maxval > 65535)
+      throw InputError(path, "PGM too large");
     std::vector<double> sum(size_t(w), 0.0);
     if (text[1] == '2') {
       for (long j = 0; j < h; ++j)

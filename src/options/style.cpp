@@ -1,0 +1,123 @@
+#include "options/style.h"
+
+#include "core/errors.h"
+
+namespace inkline {
+
+bool Style::needs_resampling() const {
+  return taper == TaperMode::Inside || flare != FlareMode::None || wiggle_amplitude_px > 0.0 ||
+         wiggle_width > 0.0 || depth_cue > 0.0;
+}
+
+const Style& KindStyles::for_kind(EdgeKind k) const {
+  if (any(k & EdgeKind::Silhouette)) return silhouette;
+  if (any(k & EdgeKind::Border)) return border;
+  if (any(k & EdgeKind::Crease)) return crease;
+  return silhouette;
+}
+
+const Style& StyleOptions::style_for(uint32_t mesh, EdgeKind kind) const {
+  const auto it = per_mesh.find(mesh);
+  return (it == per_mesh.end() ? styles : it->second).for_kind(kind);
+}
+
+namespace {
+
+// A dry-brush alpha profile for the brush preset: dense at the start, breaking up towards
+// the end.
+const std::vector<double> kDryBrushProfile = {1.0,  1.0,  0.95, 0.9, 1.0,  0.85, 0.9, 0.75,
+                                              0.85, 0.7,  0.8,  0.6, 0.75, 0.55, 0.6, 0.45};
+
+KindStyles ink() {
+  // Pen and ink: filled outlines, rounded extension hiding the seams between strokes,
+  // heavier lines in front and on nearer objects.
+  Style s;
+  s.mode = StrokeMode::Outline;
+  s.width_px = 2.2;
+  s.taper = TaperMode::Extend;
+  s.taper_length_px = 1.1;  // half the width: a round cap
+  s.depth_cue = 0.4;
+  s.distance_cue = true;
+  KindStyles k = KindStyles::all(s);
+  k.crease.width_px = 1.2;
+  k.crease.taper_length_px = 0.6;
+  return k;
+}
+
+KindStyles brush() {
+  // Brush: wide, flared, thinning ends, a little width wiggle, faded and textured.
+  Style s;
+  s.mode = StrokeMode::Outline;
+  s.width_px = 4.5;
+  s.taper = TaperMode::Inside;
+  s.taper_length_px = 10.0;
+  s.flare = FlareMode::Symmetric;
+  s.wiggle_amplitude_px = 0.4;
+  s.wiggle_period_px = 30.0;
+  s.wiggle_width = 0.3;
+  s.alpha_fade = 0.35;
+  s.texture_alpha = kDryBrushProfile;
+  s.color = {0.08, 0.06, 0.05, 1.0};
+  KindStyles k = KindStyles::all(s);
+  k.crease.width_px = 2.5;
+  return k;
+}
+
+KindStyles sketchy() {
+  // Sketch: thin pencil centerlines that wander by up to 1.2 px.
+  Style s;
+  s.mode = StrokeMode::Centerline;
+  s.width_px = 1.0;
+  s.wiggle_amplitude_px = 1.2;
+  s.wiggle_period_px = 25.0;
+  s.color = {0.15, 0.15, 0.15, 0.9};
+  KindStyles k = KindStyles::all(s);
+  k.crease.width_px = 0.7;
+  return k;
+}
+
+KindStyles technical() {
+  // Technical pen for plotters: constant-width centerlines, thinner creases.
+  Style s;
+  s.mode = StrokeMode::Centerline;
+  s.width_px = 1.2;
+  KindStyles k = KindStyles::all(s);
+  k.crease.width_px = 0.6;
+  return k;
+}
+
+/// The presets, in the order --help and the docs list them: the one list of their names.
+struct Preset {
+  const char* name;
+  KindStyles (*make)();
+};
+constexpr Preset kPresets[] = {{"ink", ink}, {"brush", brush}, {"sketchy", sketchy}, {"technical", technical}};
+
+}  // namespace
+
+const std::vector<std::string>& style_preset_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> v;
+    for (const Preset& p : kPresets) v.push_back(p.name);
+    return v;
+  }();
+  return names;
+}
+
+std::string style_preset_list() {
+  std::string list;
+  for (const auto& n : style_preset_names()) list += (list.empty() ? "" : ", ") + n;
+  return list;
+}
+
+KindStyles style_preset(const std::string& name) {
+  for (const Preset& p : kPresets) {
+    if (name != p.name) continue;
+    KindStyles k = p.make();
+    for (Style* s : {&k.silhouette, &k.border, &k.crease}) s->name = name;
+    return k;
+  }
+  throw InputError("unknown style preset '" + name + "' (known: " + style_preset_list() + ")");
+}
+
+}  // namespace inkline

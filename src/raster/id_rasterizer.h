@@ -1,0 +1,26 @@
+#pragma once
+// What makes ID reference images: the plug point for ID rasterizers. The OpenGL one
+// (gl_id_rasterizer.h) draws with OSMesa; another (a software rasterizer, a GPU context)
+// implements this and the pipeline takes it unchanged.
+#include <vector>
+
+#include "core/camera.h"
+#include "core/feature_edge.h"
+#include "raster/id_image.h"
+
+namespace inkline {
+
+class IdRasterizer {
+ public:
+  virtual ~IdRasterizer() = default;
+
+  /// The ID image of the geometry the rasterizer was made for, seen by cam (near/far set),
+  /// at id_scale × the camera's output size: faces pushed back so that an edge drawn on its
+  /// own faces wins the depth test and a hidden one does not; face f has ID f + 1 and
+  /// feature k ID n_faces + 1 + k. Throws InputError when the image would be too large or
+  /// the IDs would exceed 32 bits.
+  virtual IdImage render(const Camera& cam, const std::vector<FeatureEdge>& features,
+                         double id_scale) = 0;
+};
+
+}  // namespace inkline

@@ -1,0 +1,45 @@
+#include "raster/scene_renderers.h"
+
+#include "core/errors.h"
+#include "raster/gl_id_rasterizer.h"
+
+namespace inkline {
+
+RendererNeeds renderer_needs(const FrameOptions& opt) {
+  RendererNeeds needs;
+  needs.id_image = opt.visibility_mode == VisibilityMode::IdImage;
+  needs.shading = opt.hatch.enabled;
+  needs.tone = opt.hatch.tone;
+  return needs;
+}
+
+SceneRenderers::SceneRenderers(const MeshGeometry& g, const RendererNeeds& needs)
+    : SceneRenderers(g, needs.id_image ? std::make_unique<GlIdRasterizer>(g) : nullptr, needs) {}
+
+SceneRenderers::SceneRenderers(const MeshGeometry& g, std::unique_ptr<IdRasterizer> ids,
+                               const RendererNeeds& needs)
+    : ids_(std::move(ids)) {
+  if (!needs.shading) return;
+  shaded_ = std::make_unique<ShadedMesh>(g, needs.tone.smooth_angle_deg);
+  tone_ = std::make_unique<ToneRenderer>(*shaded_, needs.tone);
+  direction_ = std::make_unique<DirectionRenderer>(*shaded_);
+}
+
+SceneRenderers::~SceneRenderers() = default;
+
+IdRasterizer& SceneRenderers::ids() {
+  if (!ids_) throw InternalError("inkline: no ID rasterizer: the scene's renderers were made for exact visibility");
+  return *ids_;
+}
+
+ToneRenderer& SceneRenderers::tone() {
+  if (!tone_) throw InternalError("inkline: no tone renderer: the scene's renderers were made without hatching");
+  return *tone_;
+}
+
+DirectionRenderer& SceneRenderers::direction() {
+  if (!direction_) throw InternalError("inkline: no direction renderer: the scene's renderers were made without hatching");
+  return *direction_;
+}
+
+}  // namespace inkline

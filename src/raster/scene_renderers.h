@@ -1,0 +1,55 @@
+#pragma once
+// The OpenGL renderers a scene's frames are drawn with, made once per scene and each only
+// when the scene needs it: the ID rasterizer for ID-image visibility (none in exact mode),
+// the shaded mesh with the tone renderer (and its shadow map) and the direction renderer
+// for hatching (none when nothing is hatched). A scene that needs none makes no OpenGL
+// context at all.
+#include <memory>
+
+#include "core/mesh_geometry.h"
+#include "options/frame_options.h"
+#include "raster/direction_image.h"
+#include "raster/id_rasterizer.h"
+#include "raster/shaded_mesh.h"
+#include "raster/tone_image.h"
+
+namespace inkline {
+
+/// What a scene's frames draw with OpenGL.
+struct RendererNeeds {
+  bool id_image = false;  // visibility from the ID reference image
+  bool shading = false;   // tone and direction images (hatching)
+  ToneOptions tone;       // the tone renderer's, when shading
+};
+
+/// The needs of frames drawn with opt: an ID image unless visibility is exact, shading when
+/// hatching is on.
+RendererNeeds renderer_needs(const FrameOptions& opt);
+
+class SceneRenderers {
+ public:
+  /// Uploads g for each renderer needs asks for (g must not change while they are used).
+  SceneRenderers(const MeshGeometry& g, const RendererNeeds& needs);
+  SceneRenderers(const MeshGeometry& g, const FrameOptions& opt)
+      : SceneRenderers(g, renderer_needs(opt)) {}
+  /// A scene drawn with another ID rasterizer (and shading as needs asks).
+  SceneRenderers(const MeshGeometry& g, std::unique_ptr<IdRasterizer> ids, const RendererNeeds& needs);
+  ~SceneRenderers();
+  SceneRenderers(const SceneRenderers&) = delete;
+  SceneRenderers& operator=(const SceneRenderers&) = delete;
+
+  bool has_ids() const { return ids_ != nullptr; }
+  bool has_shading() const { return tone_ != nullptr; }
+  /// The renderers; each throws InternalError when the scene was made without it.
+  IdRasterizer& ids();
+  ToneRenderer& tone();
+  DirectionRenderer& direction();
+
+ private:
+  std::unique_ptr<IdRasterizer> ids_;
+  std::unique_ptr<ShadedMesh> shaded_;  // before the renderers that draw it (destroyed after)
+  std::unique_ptr<ToneRenderer> tone_;
+  std::unique_ptr<DirectionRenderer> direction_;
+};
+
+}  // namespace inkline

@@ -1,0 +1,30 @@
+#pragma once
+// Reading values from text, the one way the scene file and the command line both do it:
+// locale-independent, whole strings only, finite numbers only.
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace inkline {
+
+/// s without leading and trailing spaces, tabs and line breaks.
+std::string trim(const std::string& s);
+
+/// s in lower case (ASCII).
+std::string lower(std::string s);
+
+/// Splits a list on commas if it has any, otherwise on whitespace. Pieces are trimmed;
+/// an empty piece ("1,,2") is kept so that the caller reports it.
+std::vector<std::string> split_list(const std::string& text);
+
+/// A whole string as a finite double (decimal, a leading '+' allowed). Nothing otherwise.
+std::optional<double> parse_double(const std::string& text);
+
+/// A whole string as a decimal int. Nothing otherwise.
+std::optional<int> parse_int(const std::string& text);
+
+/// A number as the messages, --help and the docs show it: shortest of 6 significant digits
+/// ("35", "2.5", "0.001").
+std::string format_number(double v);
+
+}  // namespace inkline

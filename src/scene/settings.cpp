@@ -1,0 +1,675 @@
+#include "scene/settings.h"
+
+// The tables. A row is built by one of the typed builders below (number, whole, boolean,
+// vec3, …) from its spelling (element, attribute, flag), its range or choices, unit and help,
+// and the field it sets, given as a generic lambda `[](auto& s) -> auto& { return s.…; }`
+// so that the same accessor reads a const T (show) and writes a T (set).
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/errors.h"
+#include "core/limits.h"
+#include "scene/parse_text.h"
+
+namespace inkline {
+namespace {
+
+using std::string;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+[[noreturn]] void fail(const Complain& complain, const string& what) {
+  complain(what);
+  throw InternalError("inkline: a setting's complaint returned");  // Complain must throw
+}
+
+string join(const std::vector<string>& words, const string& sep, const string& last) {
+  string out;
+  for (size_t i = 0; i < words.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == words.size() ? last : sep) + words[i];
+  return out;
+}
+
+string quoted(const std::vector<string>& words) {
+  std::vector<string> q;
+  for (const string& w : words) q.push_back("'" + w + "'");
+  return join(q, ", ", ", ");
+}
+
+string with_unit(const string& unit) { return unit.empty() ? "" : " " + unit; }
+
+double read_number(const string& text, const Complain& complain) {
+  const std::optional<double> v = parse_double(trim(text));
+  if (!v) fail(complain, "'" + text + "' is not a finite number");
+  return *v;
+}
+
+void check_range(double v, const Range& r, const string& unit, const Complain& complain) {
+  if (!r.contains(v))
+    fail(complain, "must be " + r.words() + with_unit(unit) + ", got " + format_number(v));
+}
+
+std::vector<double> read_numbers(const string& text, size_t n, const Complain& complain) {
+  const std::vector<string> pieces = split_list(text);
+  if (pieces.empty() || (n > 0 && pieces.size() != n))
+    fail(complain, "expected " + (n > 0 ? std::to_string(n) : string("some")) + " numbers, got '" +
+                       text + "'");
+  std::vector<double> out;
+  for (const string& p : pieces) {
+    const std::optional<double> v = parse_double(trim(p));
+    if (!v) fail(complain, "'" + p + "' in '" + text + "' is not a finite number");
+    out.push_back(*v);
+  }
+  return out;
+}
+
+string show_vec3(const glm::dvec3& v) {
+  return format_number(v.x) + "," + format_number(v.y) + "," + format_number(v.z);
+}
+
+string show_bool(bool b) { return b ? "true" : "false"; }
+
+// A row with the spelling, help and type filled in; the builders add set and show.
+template <class T>
+Setting<T> row(string element, string attribute, string flag, string group, SettingType type,
+               string unit, string help) {
+  Setting<T> s;
+  s.element = std::move(element);
+  s.attribute = std::move(attribute);
+  s.flag = std::move(flag);
+  s.group = std::move(group);
+  s.type = type;
+  s.unit = std::move(unit);
+  s.help = std::move(help);
+  return s;
+}
+
+// The spelling of a row: scene element and attribute, command-line flag, --help group.
+struct Spelling {
+  string element, attribute, flag, group;
+};
+
+template <class T, class F>
+Setting<T> number(Spelling at, Range range, string unit, string help, F field) {
+  Setting<T> s = row<T>(at.element, at.attribute, at.flag, at.group, SettingType::Number, unit, help);
+  s.range = range;
+  s.set = [field, range, unit](T& t, const string& text, const Complain& c) {
+    const double v = read_number(text, c);
+    check_range(v, range, unit, c);
+    field(t) = v;
+  };
+  s.show = [field](const T& t) { return format_number(field(t)); };
+  return s;
+}
+
+template <class T, class F>
+Setting<T> whole(Spelling at, Range range, string unit, string help, F field) {
+  Setting<T> s = row<T>(at.element, at.attribute, at.flag, at.group, SettingType::Whole, unit, help);
+  s.range = range;
+  s.set = [field, range, unit](T& t, const string& text, const Complain& c) {
+    const double v = read_number(text, c);
+    if (v != std::floor(v)) fail(c, "must be a whole number, got " + format_number(v));
+    check_range(v, range, unit, c);
+    field(t) = int(v);
+  };
+  s.show = [field](const T& t) { return format_number(double(field(t))); };
+  return s;
+}
+
+template <class T, class F>
+Setting<T> boolean(Spelling at, string help, F field) {
+  Setting<T> s = row<T>(at.element, at.attribute, at.flag, at.group, SettingType::Bool, "", help);
+  s.set = [field](T& t, const string& text, const Complain& c) {
+    const string v = trim(text);
+    if (v != "true" && v != "false") fail(c, "expected 'true' or 'false', got '" + text + "'");
+    field(t) = v == "true";
+  };
+  s.show = [field](const T& t) { return show_bool(field(t)); };
+  return s;
+}
+
+template <class T, class F>
+Setting<T> vec3(Spelling at, bool direction, string unit, string help, F field) {
+  Setting<T> s = row<T>(at.element, at.attribute, at.flag, at.group,
+                        direction ? SettingType::Direction : SettingType::Vec3, unit, help);
+  s.set = [field, direction](T& t, const string& text, const Complain& c) {
+    const std::vector<double> v = read_numbers(text, 3, c);
+    const glm::dvec3 p(v[0], v[1], v[2]);
+    if (direction && p == glm::dvec3(0.0)) fail(c, "a direction must not be zero");
+    field(t) = p;
+  };
+  s.show = [field](const T& t) { return show_vec3(field(t)); };
+  return s;
+}
+
+// A choice between words, stored as whatever `to` makes of the word; `from` names the value.
+template <class T, class Get, class To, class From>
+Setting<T> choice(Spelling at, std::vector<string> words, string help, Get field, To to, From from) {
+  Setting<T> s = row<T>(at.element, at.attribute, at.flag, at.group, SettingType::Choice, "", help);
+  s.choices = words;
+  s.set = [field, to, words](T& t, const string& text, const Complain& c) {
+    const string v = trim(text);
+    if (std::find(words.begin(), words.end(), v) == words.end())
+      fail(c, "expected one of " + quoted(words) + ", got '" + text + "'");
+    field(t) = to(v);
+  };
+  s.show = [field, from](const T& t) { return string(from(field(t))); };
+  return s;
+}
+
+template <class T, class F>
+Setting<T> text(Spelling at, SettingType type, string help, F field) {
+  Setting<T> s = row<T>(at.element, at.attribute, at.flag, at.group, type, "", help);
+  s.set = [field](T& t, const string& value, const Complain& c) {
+    if (trim(value).empty()) fail(c, "must not be empty");
+    field(t) = trim(value);
+  };
+  s.show = [field](const T& t) { return string(field(t)); };
+  return s;
+}
+
+// A setting read by its element's reader (listed for the docs).
+template <class T>
+Setting<T> custom(Spelling at, SettingType type, std::vector<string> choices, string help,
+                  string default_text) {
+  Setting<T> s = row<T>(at.element, at.attribute, at.flag, at.group, type, "", help);
+  s.choices = std::move(choices);
+  s.custom = true;
+  s.show = [default_text](const T&) { return default_text; };
+  return s;
+}
+
+std::vector<string> edge_kind_words() { return {"silhouette", "border", "crease", "all", "none"}; }
+
+// Groups of `inkline render --help`, in order.
+const string kCamera = "Camera (override the scene)";
+const string kLines = "Lines";
+const string kStyle = "Style (docs/styles.md)";
+const string kLinking = "Linking (docs/pipeline.md, \"Overlap correction and linking\")";
+const string kHatching = "Hatching (docs/pipeline.md, \"Hatching\")";
+
+std::vector<Setting<Scene>> make_scene_settings() {
+  using S = Scene;
+  const Range degrees180{0.0, 180.0};
+  const Range px1000{0.0, 1000.0};
+  std::vector<Setting<S>> t;
+
+  t.push_back(custom<S>({"inkline", "version", "", ""}, SettingType::Choice, {"1"},
+                        "format version; any other value is an error", "1"));
+
+  // <camera>. The command line's --eye, --target and --up make the camera given (no
+  // automatic framing); --fov keeps the framing.
+  t.push_back(choice<S>({"camera", "projection", "", kCamera}, {"perspective", "orthographic"},
+                        "projection kind", [](auto& s) -> auto& { return s.camera.orthographic; },
+                        [](const string& w) { return w == "orthographic"; },
+                        [](bool ortho) { return ortho ? "orthographic" : "perspective"; }));
+  for (auto [attr, flag, help, field] :
+       {std::tuple{"eye", "--eye", "camera position", &Camera::eye},
+        std::tuple{"target", "--target", "point looked at; must differ from the eye", &Camera::target}}) {
+    Setting<S> s = vec3<S>({"camera", attr, flag, kCamera}, false, "world units", help,
+                           [field](auto& sc) -> auto& { return sc.camera.*field; });
+    auto set = s.set;
+    s.set = [set](S& sc, const string& text, const Complain& c) { set(sc, text, c), sc.camera_given = true; };
+    t.push_back(std::move(s));
+  }
+  {
+    Setting<S> s = vec3<S>({"camera", "up", "--up", kCamera}, true, "",
+                           "up direction; must not be parallel to the view direction (target − eye)",
+                           [](auto& sc) -> auto& { return sc.camera.up; });
+    auto set = s.set;
+    s.set = [set](S& sc, const string& text, const Complain& c) { set(sc, text, c), sc.camera_given = true; };
+    t.push_back(std::move(s));
+  }
+  t.push_back(number<S>({"camera", "fov", "--fov", kCamera}, Range{0.0, 180.0, true, true}, "degrees",
+                        "perspective only: vertical field of view",
+                        [](auto& s) -> auto& { return s.camera.fovy_deg; }));
+  t.push_back(number<S>({"camera", "height", "", kCamera}, Range{0.0, kInf, true}, "world units",
+                        "orthographic only: height of the view",
+                        [](auto& s) -> auto& { return s.camera.ortho_height; }));
+  t.push_back(number<S>({"camera", "near", "", kCamera}, Range{0.0, kInf}, "world units",
+                        "near plane distance; 0 = automatic from the scene bounds",
+                        [](auto& s) -> auto& { return s.camera.near_plane; }));
+  t.push_back(number<S>({"camera", "far", "", kCamera}, Range{0.0, kInf}, "world units",
+                        "far plane distance; 0 = automatic; when both are given, far > near",
+                        [](auto& s) -> auto& { return s.camera.far_plane; }));
+  {
+    Setting<S> s = row<S>("output", "size", "--size", kCamera, SettingType::Size, "px", "output size");
+    s.set = [](S& sc, const string& text, const Complain& c) {
+      const string v = trim(text);
+      const auto x = v.find('x');
+      const std::optional<int> w = x == string::npos ? std::nullopt : parse_int(v.substr(0, x));
+      const std::optional<int> h = x == string::npos ? std::nullopt : parse_int(v.substr(x + 1));
+      if (!w || !h || *w < 1 || *h < 1 || *w > limits::kMaxImageSidePx || *h > limits::kMaxImageSidePx)
+        fail(c, "expected WIDTHxHEIGHT in pixels, each from 1 to " +
+                    std::to_string(limits::kMaxImageSidePx) + ", got '" + text + "'");
+      sc.camera.width = *w;
+      sc.camera.height = *h;
+    };
+    s.show = [](const S& sc) { return std::to_string(sc.camera.width) + "x" + std::to_string(sc.camera.height); };
+    t.push_back(std::move(s));
+  }
+  {
+    Setting<S> s = row<S>("", "", "--fit", kCamera, SettingType::Bool, "",
+                          "fit every mesh: bounding-box centre at the origin, largest side 1");
+    s.set = [](S& sc, const string& text, const Complain& c) {
+      if (trim(text) != "true" && trim(text) != "false") fail(c, "expected 'true' or 'false', got '" + text + "'");
+      if (trim(text) == "true")
+        for (SceneMesh& m : sc.meshes) m.fit = true;
+    };
+    s.show = [](const S&) { return string(); };
+    t.push_back(std::move(s));
+  }
+
+  // <light>
+  {
+    Setting<S> s = vec3<S>({"light", "direction", "--light", kHatching}, true, "",
+                           "direction towards the infinite light of the tone image (world "
+                           "space, need not be unit length)",
+                           [](auto& sc) -> auto& { return sc.frame.light_dir; });
+    s.required = true;
+    t.push_back(std::move(s));
+  }
+
+  // <lines>
+  {
+    Setting<S> s = row<S>("lines", "kinds", "--lines", kLines, SettingType::List, "",
+                          "the kinds of edges drawn: silhouette, border, crease, or all, or none");
+    s.choices = edge_kind_words();
+    s.set = [](S& sc, const string& text, const Complain& c) {
+      std::string compact;  // "silhouette, border" -> "silhouette,border"
+      for (const string& k : split_list(text)) compact += (compact.empty() ? "" : ",") + k;
+      if (split_list(text).empty() || !parse_edge_kinds(compact, sc.frame.detect.kinds))
+        fail(c, "expected a comma-separated list of " + join(edge_kind_words(), ", ", " or ") +
+                    ", got '" + text + "'");
+    };
+    s.show = [](const S& sc) { return to_string(sc.frame.detect.kinds); };
+    t.push_back(std::move(s));
+  }
+  t.push_back(number<S>({"lines", "crease-angle", "--crease-angle", kLines}, degrees180, "degrees",
+                        "an edge between two front faces is a crease when their normals differ "
+                        "by more than this",
+                        [](auto& s) -> auto& { return s.frame.detect.crease_angle_deg; }));
+  t.push_back(number<S>({"output", "id-scale", "--id-scale", kLines},
+                        Range{0.0, limits::kMaxIdScale, true, false}, "",
+                        "ID reference image resolution ÷ output resolution (more: more accurate "
+                        "visibility, slower); the ID image side ceil(id-scale × max(W, H)) must "
+                        "be at most " + std::to_string(limits::kMaxImageSidePx),
+                        [](auto& s) -> auto& { return s.frame.id_scale; }));
+  t.push_back(choice<S>({"", "", "--visibility", kLines}, {"id", "exact"},
+                        "id: the ID reference image; exact: object space, the reference of "
+                        "docs/accuracy.md (slower, needs no OpenGL)",
+                        [](auto& s) -> auto& { return s.frame.visibility_mode; },
+                        [](const string& w) { return w == "exact" ? VisibilityMode::Exact : VisibilityMode::IdImage; },
+                        [](VisibilityMode m) { return m == VisibilityMode::Exact ? "exact" : "id"; }));
+
+  // Style (the <style> definitions and choices have tables of their own).
+  {
+    Setting<S> s = choice<S>({"", "", "--style", kStyle}, style_preset_names(),
+                             "draw every line with this preset style (default: the scene's "
+                             "<style>s, or plain 1.5 px centerlines)",
+                             [](auto& sc) -> auto& { return sc.style_preset; },
+                             [](const string& w) { return w; }, [](const string& w) { return w; });
+    t.push_back(std::move(s));
+  }
+  t.push_back(boolean<S>({"", "", "--clean-outlines", kStyle},
+                         "make every outline polygon simple (CGAL Boolean operations), for "
+                         "cutting plotters and print RIPs",
+                         [](auto& s) -> auto& { return s.frame.style.clean_outlines; }));
+
+  // <link>
+  t.push_back(choice<S>({"link", "mode", "--linking", kLinking}, {"hybrid", "naive"},
+                        "hybrid: overlap correction and CHECK-MATCH linking; naive: the straw man "
+                        "(edges chained at mesh vertices, for comparison)",
+                        [](auto& s) -> auto& { return s.frame.link.mode; },
+                        [](const string& w) { LinkMode m = LinkMode::Hybrid; parse_link_mode(w.c_str(), m); return m; },
+                        [](LinkMode m) { return to_string(m); }));
+  t.push_back(number<S>({"link", "angle", "--link-angle", kLinking}, degrees180, "degrees",
+                        "θmax: segments at this angle or more are never linked",
+                        [](auto& s) -> auto& { return s.frame.link.max_angle_deg; }));
+  t.push_back(number<S>({"link", "gap", "--link-gap", kLinking}, px1000, "px",
+                        "Dmax: largest distance between linked segment ends",
+                        [](auto& s) -> auto& { return s.frame.link.max_gap_px; }));
+  t.push_back(number<S>({"link", "merge-angle", "--merge-angle", kLinking}, degrees180, "degrees",
+                        "adjacent overlapping segments closer to parallel than this are merged",
+                        [](auto& s) -> auto& { return s.frame.link.merge_angle_deg; }));
+  t.push_back(number<S>({"link", "absorb", "--absorb", kLinking}, px1000, "px",
+                        "reach of the corrections: segments and paths lying wholly within this "
+                        "of longer ones are dropped as parasites, and merges only join segments "
+                        "within it of each other; 0 keeps every parasite and corrects as the "
+                        "paper does",
+                        [](auto& s) -> auto& { return s.frame.link.absorb_px; }));
+  t.push_back(number<S>({"link", "smooth", "--smooth", kLinking}, px1000, "px",
+                        "when > 0, paths are drawn as cubic Béziers within this distance of "
+                        "their polyline",
+                        [](auto& s) -> auto& { return s.frame.link.smooth_px; }));
+  t.push_back(boolean<S>({"", "", "--color-paths", kLinking},
+                         "draw each path in its own colour, to see how segments were linked "
+                         "(plain lines only; ignored with --style)",
+                         [](auto& s) -> auto& { return s.frame.color_paths; }));
+
+  // <hatch>
+  t.push_back(boolean<S>({"hatch", "enabled", "--hatch", kHatching},
+                         "shade the surfaces with pen strokes matching the Lambert tone",
+                         [](auto& s) -> auto& { return s.frame.hatch.enabled; }));
+  t.push_back(number<S>({"hatch", "density", "--hatch-density", kHatching},
+                        Range{0.0, 100.0, true, false}, "",
+                        "stroke density: below 1 sparser and lighter than the tone; from 1 up "
+                        "the strokes match the tone",
+                        [](auto& s) -> auto& { return s.frame.hatch.density; }));
+  t.push_back(number<S>({"hatch", "min-length", "--hatch-min-length", kHatching}, px1000, "px",
+                        "strokes shorter than this are dropped",
+                        [](auto& s) -> auto& { return s.frame.hatch.min_length_px; }));
+  t.push_back(whole<S>({"hatch", "steps", "--hatch-steps", kHatching}, Range{1.0, 10000.0}, "",
+                       "1 px steps from the centre point along the stroke, each way",
+                       [](auto& s) -> auto& { return s.frame.hatch.steps; }));
+  t.push_back(number<S>({"hatch", "tolerance", "--hatch-tolerance", kHatching},
+                        Range{0.0, 255.0, true, false}, "tone levels",
+                        "stop when the largest remaining tone difference is below this",
+                        [](auto& s) -> auto& { return s.frame.hatch.tolerance; }));
+  t.push_back(number<S>({"hatch", "wiggle", "--hatch-wiggle", kHatching}, px1000, "px",
+                        "displacement of the Bézier control points",
+                        [](auto& s) -> auto& { return s.frame.hatch.wiggle_px; }));
+
+  // <output> name and formats, <file pattern> (the command line's -o replaces them).
+  t.push_back(text<S>({"output", "name", "", ""}, SettingType::Path,
+                      "base name of the output files, without extension (relative to the "
+                      "current directory)",
+                      [](auto& s) -> auto& { return s.output.name; }));
+  {
+    Setting<S> s = row<S>("output", "formats", "", "", SettingType::List, "",
+                          "one file name.FORMAT for each; needs name");
+    s.choices = {"svg", "pdf", "png"};
+    s.set = [choices = s.choices](S& sc, const string& text, const Complain& c) {
+      const std::vector<string> list = split_list(text);
+      if (list.empty()) fail(c, "must list at least one of " + join(choices, ", ", ", "));
+      for (const string& f : list)
+        if (std::find(choices.begin(), choices.end(), f) == choices.end())
+          fail(c, "expected a comma-separated list of " + join(choices, ", ", " or ") + ", got '" + text + "'");
+      sc.output.formats = list;
+    };
+    s.show = [](const S& sc) { return join(sc.output.formats, ",", ","); };
+    t.push_back(std::move(s));
+  }
+  {
+    Setting<S> s = row<S>("file", "pattern", "", "", SettingType::Path, "",
+                          "an output file; its extension (.svg, .pdf or .png, any case) chooses "
+                          "the format, and a run of # stands for the frame number, zero-padded "
+                          "to the run's length (relative to the current directory)");
+    s.required = true;
+    s.set = [](S& sc, const string& text, const Complain& c) {
+      const string v = trim(text);
+      if (v.empty()) fail(c, "must not be empty");
+      const string ext = lower(v.substr(v.find_last_of('.') == string::npos ? v.size() : v.find_last_of('.')));
+      if (ext != ".svg" && ext != ".pdf" && ext != ".png")
+        fail(c, "the file extension must be .svg, .pdf or .png, got '" + v + "'");
+      sc.output.files.push_back(v);
+    };
+    s.show = [](const S&) { return string(); };
+    t.push_back(std::move(s));
+  }
+  return t;
+}
+
+std::vector<Setting<SceneMesh>> make_mesh_settings() {
+  using M = SceneMesh;
+  std::vector<Setting<M>> t;
+  Setting<M> file = text<M>({"mesh", "file", "", ""}, SettingType::Path,
+                            "OFF, OBJ, PLY or STL file, relative to the scene file's folder",
+                            [](auto& m) -> auto& { return m.file; });
+  file.required = true;
+  t.push_back(std::move(file));
+  t.push_back(boolean<M>({"mesh", "fit", "", ""},
+                         "first move the bounding-box centre to the origin and scale uniformly "
+                         "so that the largest bounding-box side is 1",
+                         [](auto& m) -> auto& { return m.fit; }));
+  return t;
+}
+
+std::vector<Setting<StyleChoice>> make_style_choice_settings() {
+  using C = StyleChoice;
+  std::vector<Setting<C>> t;
+  t.push_back(text<C>({"", "style", "", ""}, SettingType::Text,
+                      "a <style> or preset for every kind of line", [](auto& c) -> auto& { return c.all; }));
+  t.push_back(text<C>({"", "silhouette-style", "", ""}, SettingType::Text,
+                      "a <style> or preset for silhouettes (wins over style)",
+                      [](auto& c) -> auto& { return c.silhouette; }));
+  t.push_back(text<C>({"", "border-style", "", ""}, SettingType::Text,
+                      "a <style> or preset for borders (wins over style)",
+                      [](auto& c) -> auto& { return c.border; }));
+  t.push_back(text<C>({"", "crease-style", "", ""}, SettingType::Text,
+                      "a <style> or preset for creases (wins over style)",
+                      [](auto& c) -> auto& { return c.crease; }));
+  return t;
+}
+
+std::vector<Setting<Style>> make_style_settings() {
+  using St = Style;
+  std::vector<Setting<St>> t;
+  t.push_back(custom<St>({"style", "name", "", ""}, SettingType::Text, {},
+                         "the name <lines> and <mesh> choose it by (required)", ""));
+  t.push_back(custom<St>({"style", "preset", "", ""}, SettingType::Choice, style_preset_names(),
+                         "start from this preset, per kind (default: the plain line)", ""));
+  t.push_back(choice<St>({"style", "mode", "", ""}, {"outline", "centerline"},
+                         "outline: a filled polygon of varying width; centerline: a constant pen",
+                         [](auto& s) -> auto& { return s.mode; },
+                         [](const string& w) { return w == "outline" ? StrokeMode::Outline : StrokeMode::Centerline; },
+                         [](StrokeMode m) { return m == StrokeMode::Outline ? "outline" : "centerline"; }));
+  t.push_back(number<St>({"style", "width", "", ""}, Range{0.0, kInf, true}, "px", "nominal width",
+                         [](auto& s) -> auto& { return s.width_px; }));
+  {
+    Setting<St> s = row<St>("style", "color", "", "", SettingType::Color, "", "colour and opacity");
+    s.set = [](St& st, const string& text, const Complain& c) {
+      const std::vector<string> pieces = split_list(text);
+      if (pieces.size() != 3 && pieces.size() != 4) fail(c, "expected R,G,B or R,G,B,A from 0 to 1");
+      const std::vector<double> v = read_numbers(text, pieces.size(), c);
+      for (double x : v)
+        if (x < 0.0 || x > 1.0) fail(c, "components must be from 0 to 1");
+      st.color = {v[0], v[1], v[2], v.size() == 4 ? v[3] : 1.0};
+    };
+    s.show = [](const St& st) {
+      return format_number(st.color.r) + "," + format_number(st.color.g) + "," +
+             format_number(st.color.b) + "," + format_number(st.color.a);
+    };
+    t.push_back(std::move(s));
+  }
+  t.push_back(choice<St>({"style", "taper", "", ""}, {"none", "inside", "extend"},
+                         "inside: widths fall to 0 over taper-length inside each end; extend: "
+                         "rounded ends added beyond them",
+                         [](auto& s) -> auto& { return s.taper; },
+                         [](const string& w) { return w == "inside" ? TaperMode::Inside : w == "extend" ? TaperMode::Extend : TaperMode::None; },
+                         [](TaperMode m) { return m == TaperMode::Inside ? "inside" : m == TaperMode::Extend ? "extend" : "none"; }));
+  t.push_back(number<St>({"style", "taper-length", "", ""}, Range{0.0, kInf}, "px",
+                         "length of the taper", [](auto& s) -> auto& { return s.taper_length_px; }));
+  t.push_back(choice<St>({"style", "flare", "", ""}, {"none", "forward", "symmetric"},
+                         "flare sqrt(1 − t²): forward from the first vertex, or symmetric (thin at both ends)",
+                         [](auto& s) -> auto& { return s.flare; },
+                         [](const string& w) { return w == "forward" ? FlareMode::Forward : w == "symmetric" ? FlareMode::Symmetric : FlareMode::None; },
+                         [](FlareMode m) { return m == FlareMode::Forward ? "forward" : m == FlareMode::Symmetric ? "symmetric" : "none"; }));
+  t.push_back(number<St>({"style", "wiggle-amplitude", "", ""}, Range{0.0, kInf}, "px",
+                         "the centerline moves along its normal by up to this",
+                         [](auto& s) -> auto& { return s.wiggle_amplitude_px; }));
+  t.push_back(number<St>({"style", "wiggle-period", "", ""}, Range{0.0, kInf, true}, "px",
+                         "arc length of one period of the wiggle",
+                         [](auto& s) -> auto& { return s.wiggle_period_px; }));
+  t.push_back(number<St>({"style", "wiggle-width", "", ""}, Range{0.0, 1.0}, "",
+                         "the width varies by ± this fraction with the wiggle",
+                         [](auto& s) -> auto& { return s.wiggle_width; }));
+  {
+    Setting<St> s = text<St>({"style", "wiggle-file", "", ""}, SettingType::Path,
+                             "wiggle pattern file (see \"File formats\"), relative to the scene "
+                             "file; default: seeded harmonics",
+                             [](auto& st) -> auto& { return st.wiggle_file; });
+    auto set = s.set;
+    s.set = [set](St& st, const string& text, const Complain& c) { set(st, text, c), st.wiggle_pattern.clear(); };
+    t.push_back(std::move(s));
+  }
+  t.push_back(number<St>({"style", "alpha-fade", "", ""}, Range{0.0, 1.0}, "",
+                         "opacity falls along the stroke from 1 to 1 − this",
+                         [](auto& s) -> auto& { return s.alpha_fade; }));
+  {
+    Setting<St> s = text<St>({"style", "texture", "", ""}, SettingType::Path,
+                             "alpha profile along the stroke (see \"File formats\"), relative to "
+                             "the scene file",
+                             [](auto& st) -> auto& { return st.texture_file; });
+    auto set = s.set;
+    s.set = [set](St& st, const string& text, const Complain& c) { set(st, text, c), st.texture_alpha.clear(); };
+    t.push_back(std::move(s));
+  }
+  t.push_back(number<St>({"style", "depth-cue", "", ""}, Range{0.0, 1.0}, "",
+                         "S of the depth cue: wider in front (1 + S), thinner behind (1 − S)",
+                         [](auto& s) -> auto& { return s.depth_cue; }));
+  t.push_back(boolean<St>({"style", "distance-cue", "", ""},
+                          "wider as the mesh comes nearer than in the first frame (sqrt of the scale)",
+                          [](auto& s) -> auto& { return s.distance_cue; }));
+  t.push_back(number<St>({"style", "max-spacing", "", ""}, Range{0.0, kInf, true}, "px",
+                         "vertices at most this far apart when an operation resamples the stroke",
+                         [](auto& s) -> auto& { return s.max_spacing_px; }));
+  t.push_back(number<St>({"style", "miter-limit", "", ""}, Range{1.0, kInf}, "",
+                         "largest rib scale at a corner", [](auto& s) -> auto& { return s.miter_limit; }));
+  return t;
+}
+
+template <class T>
+void add_rows(std::vector<SettingRow>& rows, const std::vector<Setting<T>>& table,
+              const std::string& element, bool any_element = false) {
+  const T defaults{};
+  for (const Setting<T>& s : table) {
+    if (s.attribute.empty() || (!any_element && s.element != element)) continue;
+    SettingRow r;
+    r.attribute = "`" + s.attribute + "`";
+    r.type = type_text(s.type, s.range, s.choices);
+    const std::string d = s.show ? s.show(defaults) : "";
+    r.default_text = s.required && (s.element == "mesh" || s.element == "file" || d.empty())
+                         ? "*required*"
+                         : d.empty() ? "—" : "`" + d + "`";
+    r.meaning = s.help + (s.unit.empty() ? "" : " [" + s.unit + "]");
+    if (s.required && r.default_text != "*required*")
+      r.meaning += "; required when the element is given";
+    rows.push_back(std::move(r));
+  }
+}
+
+}  // namespace
+
+bool Range::contains(double v) const {
+  return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
+}
+
+std::string Range::words() const {
+  const bool has_lo = std::isfinite(lo), has_hi = std::isfinite(hi);
+  if (has_lo && has_hi) {
+    if (lo_open && hi_open) return "between " + format_number(lo) + " and " + format_number(hi) + " (exclusive)";
+    if (!lo_open && !hi_open) return "from " + format_number(lo) + " to " + format_number(hi);
+    return string(lo_open ? "greater than " : "at least ") + format_number(lo) +
+           (hi_open ? " and less than " : " and at most ") + format_number(hi);
+  }
+  if (has_lo) return string(lo_open ? "greater than " : "at least ") + format_number(lo);
+  if (has_hi) return string(hi_open ? "less than " : "at most ") + format_number(hi);
+  return "a finite number";
+}
+
+std::string Range::interval() const {
+  const bool has_lo = std::isfinite(lo), has_hi = std::isfinite(hi);
+  if (has_lo && has_hi)
+    return string(lo_open ? "(" : "[") + format_number(lo) + ", " + format_number(hi) + (hi_open ? ")" : "]");
+  if (has_lo) return string(lo_open ? "> " : "≥ ") + format_number(lo);
+  if (has_hi) return string(hi_open ? "< " : "≤ ") + format_number(hi);
+  return "";
+}
+
+std::string type_text(SettingType type, const Range& range, const std::vector<std::string>& choices) {
+  auto ticked = [&] {
+    std::vector<string> q;
+    for (const string& c : choices) q.push_back("`" + c + "`");
+    return q;
+  };
+  const string in = range.interval().empty() ? ""
+                    : range.interval()[0] == '(' || range.interval()[0] == '[' ? " in " + range.interval()
+                                                                               : " " + range.interval();
+  switch (type) {
+    case SettingType::Number: return "number" + in;
+    case SettingType::Whole: return "whole number" + in;
+    case SettingType::Bool: return "`true` or `false`";
+    case SettingType::Vec3: return "vec3";
+    case SettingType::Direction: return "non-zero vec3";
+    case SettingType::Size: return "`WxH`";
+    case SettingType::Choice: return join(ticked(), ", ", " or ");
+    case SettingType::List: return "list of " + join(ticked(), ", ", ", ");
+    case SettingType::Color: return "`R,G,B` or `R,G,B,A`";
+    case SettingType::Text: return "name";
+    case SettingType::Path: return "path";
+  }
+  return "";
+}
+
+std::string value_placeholder(SettingType type, const std::string& unit) {
+  switch (type) {
+    case SettingType::Bool: return "";
+    case SettingType::Vec3:
+    case SettingType::Direction: return "X,Y,Z";
+    case SettingType::Size: return "WxH";
+    case SettingType::Choice: return "MODE";
+    case SettingType::List: return "LIST";
+    case SettingType::Whole: return "N";
+    case SettingType::Color: return "R,G,B";
+    case SettingType::Text: return "NAME";
+    case SettingType::Path: return "FILE";
+    case SettingType::Number: return unit == "degrees" ? "DEG" : unit == "px" ? "PX" : "X";
+  }
+  return "";
+}
+
+const std::vector<Setting<Scene>>& scene_settings() {
+  static const std::vector<Setting<Scene>> table = make_scene_settings();
+  return table;
+}
+const std::vector<Setting<SceneMesh>>& mesh_settings() {
+  static const std::vector<Setting<SceneMesh>> table = make_mesh_settings();
+  return table;
+}
+const std::vector<Setting<StyleChoice>>& style_choice_settings() {
+  static const std::vector<Setting<StyleChoice>> table = make_style_choice_settings();
+  return table;
+}
+const std::vector<Setting<Style>>& style_settings() {
+  static const std::vector<Setting<Style>> table = make_style_settings();
+  return table;
+}
+
+const Setting<Scene>* find_flag(const std::string& flag) {
+  for (const Setting<Scene>& s : scene_settings())
+    if (!s.flag.empty() && s.flag == flag) return &s;
+  return nullptr;
+}
+
+std::string markdown_table(const std::vector<SettingRow>& rows) {
+  string out = "| attribute | type | default | meaning |\n|---|---|---|---|\n";
+  for (const SettingRow& r : rows)
+    out += "| " + r.attribute + " | " + r.type + " | " + r.default_text + " | " + r.meaning + " |\n";
+  return out;
+}
+
+const std::vector<std::string>& documented_elements() {
+  static const std::vector<std::string> elements = {"inkline", "mesh", "camera", "light", "lines",
+                                                    "link", "output", "file", "hatch", "style",
+                                                    "style-choice"};
+  return elements;
+}
+
+std::vector<SettingRow> element_rows(const std::string& element) {
+  std::vector<SettingRow> rows;
+  if (element == "mesh") {
+    add_rows(rows, mesh_settings(), "mesh");
+  } else if (element == "style") {
+    add_rows(rows, style_settings(), "style");
+  } else if (element == "style-choice") {
+    add_rows(rows, style_choice_settings(), "", true);
+  } else {
+    add_rows(rows, scene_settings(), element);
+  }
+  if (rows.empty()) throw InternalError("inkline: no settings of element <" + element + ">");
+  return rows;
+}
+
+}  // namespace inkline
