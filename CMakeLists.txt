@@ -17,7 +17,10 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 # -Wno-restrict: GCC 12 warns falsely inside std::string's operator+ (GCC bug 105329).
-add_compile_options(-Wall -Wextra $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+# -Wno-maybe-uninitialized: GCC 12 at -O3 warns falsely inside std::map's header node when a
+# struct holding one (Scene) is made and copied in an inlined function (GCC bug 107919).
+add_compile_options(-Wall -Wextra $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>
+                    $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 if(INKLINE_SANITIZE)
   # -fno-sanitize=vptr: CGAL's Arrangement_2 (used by the 2D Boolean operations) downcasts
   # its base records in place, which the vptr check reports although it is by design.
@@ -40,10 +43,12 @@ endif()
 add_subdirectory(src)
 add_subdirectory(export)
 
-# The command-line program.
-add_executable(inkline src/cli/main.cpp src/cli/options.cpp src/cli/diff_command.cpp
-  src/cli/bench_accuracy.cpp)
-target_link_libraries(inkline PRIVATE inkline_core inkline_export)
+# The command-line program: its parsing and subcommands in a library the tests link too.
+add_library(inkline_cli STATIC src/cli/options.cpp src/cli/diff_command.cpp src/cli/bench_accuracy.cpp)
+target_link_libraries(inkline_cli PUBLIC inkline_core inkline_export)
+target_compile_definitions(inkline_cli PRIVATE INKLINE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_executable(inkline src/cli/main.cpp)
+target_link_libraries(inkline PRIVATE inkline_cli)
 target_compile_definitions(inkline PRIVATE INKLINE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 set_target_properties(inkline PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 

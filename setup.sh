@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # inkline's one entry point on a fresh Debian 12 machine:
-#   ./setup.sh demo   install what is missing, build Release, render the default sample scene
+#   ./setup.sh demo   install what is missing, build the Release inkline program (only it),
+#                     render the default sample scene
 #   ./setup.sh test   install what is missing, build Release and Debug (ASan + UBSan), run
 #                     the whole test suite through CTest on both
 #   ./setup.sh build  install what is missing and build Release only
@@ -29,9 +30,9 @@ install_packages() {
   DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 }
 
-build() {  # build PRESET
+build() {  # build PRESET [TARGET]: everything, or only TARGET
   [ -f "build/$1/build.ninja" ] || cmake --preset "$1" >/dev/null
-  cmake --build --preset "$1" -j "$(nproc)"
+  cmake --build --preset "$1" -j "$(nproc)" ${2:+--target "$2"}
 }
 
 cmd="${1:-demo}"
@@ -42,11 +43,14 @@ esac
 
 install_packages
 bash samples/fetch-meshes.sh
-build release
 case "$cmd" in
   demo)
+    build release inkline
     ./build/release/inkline ;;
+  build)
+    build release ;;
   test)
+    build release
     ctest --preset release -j "$(nproc)"
     build debug
     ctest --preset debug -j "$(nproc)" ;;

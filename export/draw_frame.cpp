@@ -18,12 +18,17 @@ void trace(cairo_t* cr, const Stroke& s) {
 
 }  // namespace
 
-void draw_frame(cairo_t* cr, const Frame& frame) {
+std::vector<DrawnLayer> draw_frame(cairo_t* cr, const Frame& frame) {
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  std::vector<DrawnLayer> drawn;
+  size_t paths = 0;
   for (const Layer& layer : frame.layers) {
+    drawn.push_back({layer.name, layer.kind, paths, 0});
     for (const Stroke& s : layer.strokes) {
       if (s.points.size() < 2) continue;
+      ++paths;
+      ++drawn.back().paths;
       cairo_new_path(cr);
       trace(cr, s);
       cairo_set_source_rgba(cr, s.color.r, s.color.g, s.color.b, s.color.a);
@@ -36,6 +41,7 @@ void draw_frame(cairo_t* cr, const Frame& frame) {
       }
     }
   }
+  return drawn;
 }
 
 }  // namespace inkline

@@ -402,7 +402,11 @@ double length_of(const Polylines& lines) {
 
 // Share of `from`'s length within tol of `to`, and the largest distance of `from` to `to`.
 std::pair<double, double> directed(const Polylines& from, const SegmentGrid& to, const DiffOptions& opt) {
-  const double step = std::max(tol::kDiffMinStepPx, std::min(opt.max_sample_step_px, opt.tol_px / 4.0));
+  // tol 0 asks for the same geometry: within the rounding of the distance itself.
+  const double match = opt.tol_px > 0.0 ? opt.tol_px : tol::kDiffSamePx;
+  const double step = std::max(tol::kDiffMinStepPx,
+                               opt.tol_px > 0.0 ? std::min(opt.max_sample_step_px, opt.tol_px / 4.0)
+                                                : opt.max_sample_step_px);
   double total = 0, within = 0, worst = 0;
   for (const auto& l : from) {
     if (l.size() == 1) worst = std::max(worst, to.nearest(l[0]));
@@ -416,7 +420,7 @@ std::pair<double, double> directed(const Polylines& from, const SegmentGrid& to,
       for (int k = 0; k < n; ++k) {
         const double d = to.nearest(a + (b - a) * ((k + 0.5) / n));
         worst = std::max(worst, d);
-        if (d <= opt.tol_px) ++matched;
+        if (d <= match) ++matched;
       }
       within += matched == n ? len : len * matched / n;  // exact when all match
       total += len;

@@ -35,9 +35,11 @@ SvgGeometry parse_svg_geometry(const std::string& text, const std::string& sourc
                                const SvgReadOptions& opt = {});
 
 struct DiffOptions {
-  double tol_px = 1.0;       // a point "matches" when within this of the other drawing [px]
+  /// A point "matches" when within this of the other drawing [px]; 0 asks for the same
+  /// geometry (within tol::kDiffSamePx, the rounding of the distance computation).
+  double tol_px = 1.0;
   double min_score = 0.999;  // pass when precision and recall are both at least this [1]
-  /// Polylines are sampled at most this far apart (and at most tol_px / 4) [px].
+  /// Polylines are sampled at most this far apart (and at most tol_px / 4 when tol_px > 0) [px].
   double max_sample_step_px = 0.25;
 };
 

@@ -4,7 +4,7 @@ add_library(inkline_base STATIC ${INKLINE_BASE_SOURCES})
 target_include_directories(inkline_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(inkline_base PUBLIC glm::glm)
 
-# inkline_core: every stage of the frame pipeline. No Cairo here (design.md).
+# inkline_core: every stage of the frame pipeline. No Cairo here (docs/design.md).
 file(GLOB_RECURSE INKLINE_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER INKLINE_CORE_SOURCES EXCLUDE REGEX "/src/(cli|core)/")
 add_library(inkline_core STATIC ${INKLINE_CORE_SOURCES})

@@ -6,8 +6,8 @@ file(GLOB_RECURSE INKLINE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_
 list(FILTER INKLINE_TEST_SOURCES EXCLUDE REGEX "/tests/bench/")
 add_executable(inkline_tests ${INKLINE_TEST_SOURCES})
 target_include_directories(inkline_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(inkline_tests PRIVATE inkline_core inkline_export GTest::gtest_main
-  CGAL::CGAL pugixml::pugixml)
+target_link_libraries(inkline_tests PRIVATE inkline_cli GTest::gtest_main
+  CGAL::CGAL pugixml::pugixml PkgConfig::CAIRO)
 target_compile_definitions(inkline_tests PRIVATE
   INKLINE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   INKLINE_BINARY="$<TARGET_FILE:inkline>")

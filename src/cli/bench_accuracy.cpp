@@ -13,12 +13,14 @@
 #include "cli/bench_accuracy.h"
 #include "cli/options.h"
 #include "core/errors.h"
+#include "core/limits.h"
 #include "core/temp_file.h"
 #include "export/accuracy_plot.h"
 #include "export/svg_diff.h"
 #include "pipeline/prepare_scene.h"
 #include "pipeline/render_frame.h"
 #include "raster/scene_renderers.h"
+#include "scene/parse_text.h"
 #include "scene/scene.h"
 
 namespace inkline {
@@ -88,14 +90,16 @@ int bench_accuracy_command(int argc, char** argv) {
       sizes.clear();
       for (auto& s : split(value())) {
         const double v = parse_number(a, s);
-        if (v < 1 || v > 65536 || v != std::floor(v)) throw InputError("option '--sizes': whole numbers from 1 to 65536");
+        if (v < 1 || v > limits::kMaxImageSidePx || v != std::floor(v))
+          throw InputError("option '--sizes': whole numbers from 1 to " + std::to_string(limits::kMaxImageSidePx));
         sizes.push_back(int(v));
       }
     } else if (a == "--scales") {
       scales.clear();
       for (auto& s : split(value())) {
         const double v = parse_number(a, s);
-        if (!(v > 0 && v <= 64)) throw InputError("option '--scales': each greater than 0 and at most 64");
+        if (!(v > 0 && v <= limits::kMaxIdScale))
+          throw InputError("option '--scales': each greater than 0 and at most " + format_number(limits::kMaxIdScale));
         scales.push_back(v);
       }
     } else if (a == "--reps") reps = std::max(1, int(parse_number(a, value())));

@@ -18,7 +18,7 @@ Compares two vector drawings (paths, polylines, polygons, lines, rects, <use>, g
 transforms; curves flattened). Prints precision (share of A's length within PX of B),
 recall (share of B's length within PX of A), the symmetric Hausdorff distance, and path
 and point counts.
-  --tol PX   match distance in px (default 1)
+  --tol PX   match distance in px (default 1); 0: the same geometry (within 1e-9 px)
   --min R    pass when precision and recall are both at least R (default 0.999)
   --json     print the figures as one JSON object
 Exit codes: 0 the drawings match, 1 they do not, 2 unreadable input or bad options.
@@ -41,7 +41,7 @@ int diff_command(int argc, char** argv) {
       return 0;
     } else if (a == "--tol") {
       opt.tol_px = parse_number(a, value());
-      if (!(opt.tol_px > 0)) throw InputError("option '--tol': must be greater than 0");
+      if (opt.tol_px < 0) throw InputError("option '--tol': must not be negative");
     } else if (a == "--min") {
       opt.min_score = parse_number(a, value());
       if (opt.min_score < 0 || opt.min_score > 1) throw InputError("option '--min': must be between 0 and 1");

@@ -106,11 +106,7 @@ For a bare mesh, --fit is on and the camera frames the whole fitted mesh from th
 direction (2.5, -2.5, 1.8), z up, fov 35 (unless --eye, --target or --up is given).
 Each option overrides the scene file's setting of the same name (inkline settings).
 )";
-  std::vector<std::string> groups;
-  for (const Setting<Scene>& s : scene_settings())
-    if (!s.flag.empty() && std::find(groups.begin(), groups.end(), s.group) == groups.end())
-      groups.push_back(s.group);
-  for (const std::string& g : groups) {
+  for (const std::string& g : help_groups()) {
     out += "\n" + g + ":\n";
     for (const Setting<Scene>& s : scene_settings())
       if (!s.flag.empty() && s.group == g) out += help_line(s);
@@ -139,7 +135,8 @@ std::string settings_listing(bool markdown) {
     if (s.custom) continue;
     out += pad(s.element.empty() ? "(command line)" : s.element + "." + s.attribute, 26) +
            pad(s.flag.empty() ? "-" : s.flag, 22) + pad(s.show(defaults).empty() ? "-" : s.show(defaults), 15) +
-           type_text(s.type, s.range, s.choices) + (s.unit.empty() ? "" : " [" + s.unit + "]") + "\n";
+           (s.element.empty() && s.type == SettingType::Bool ? "switch" : type_text(s.type, s.range, s.choices)) +
+           (s.unit.empty() ? "" : " [" + s.unit + "]") + "\n";
   }
   out += "\nPer mesh (<mesh>), per line choice (<lines>, <mesh>) and per <style>: "
          "inkline settings --markdown, docs/scene-format.md, docs/styles.md.\n";

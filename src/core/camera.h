@@ -1,5 +1,5 @@
 #pragma once
-// The camera, exactly as design.md states: glm::lookAt(eye, target, up) and
+// The camera, exactly as docs/design.md states: glm::lookAt(eye, target, up) and
 // glm::perspective(radians(fovy), W / H, near, far) (or glm::ortho). Image space: x right,
 // y down, origin top-left, output pixels: x = (x_ndc + 1) / 2 * W, y = (1 - y_ndc) / 2 * H.
 #include <glm/glm.hpp>
@@ -34,7 +34,7 @@ glm::dvec3 clip_to_image(const glm::dvec4& clip, double width, double height);
 glm::dvec3 project_to_image(const glm::dmat4& view_projection, const glm::dvec3& p,
                             double width, double height);
 
-/// Whether a face with unit normal n containing point p faces the camera (design.md:
+/// Whether a face with unit normal n containing point p faces the camera (docs/design.md:
 /// dot(n, eye - p) > 0 for perspective, dot(n, -view_dir) > 0 for orthographic).
 bool is_front_facing(const Camera& cam, const glm::dvec3& n, const glm::dvec3& p);
 

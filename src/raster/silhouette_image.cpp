@@ -22,10 +22,7 @@ std::vector<glm::dvec2> stroke_polyline(const Stroke& s, int pieces) {
   if (s.cubic) {
     for (size_t i = 0; i + 3 < s.points.size(); i += 3) {
       const glm::dvec2 p0 = s.points[i], p1 = s.points[i + 1], p2 = s.points[i + 2], p3 = s.points[i + 3];
-      for (int k = 1; k <= pieces; ++k) {
-        const double t = double(k) / pieces, u = 1.0 - t;
-        out.push_back(cubic_point(p0, p1, p2, p3, t));
-      }
+      for (int k = 1; k <= pieces; ++k) out.push_back(cubic_point(p0, p1, p2, p3, double(k) / pieces));
     }
   } else {
     out.insert(out.end(), s.points.begin() + 1, s.points.end());

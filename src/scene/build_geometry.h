@@ -7,7 +7,7 @@
 
 namespace inkline {
 
-/// design.md "fit": moves the bounding-box centre to the origin and scales uniformly so
+/// docs/design.md "Fit": moves the bounding-box centre to the origin and scales uniformly so
 /// that the largest bounding-box side is 1. A mesh whose box is a point is only moved.
 glm::dmat4 fit_transform(const Mesh& mesh);
 

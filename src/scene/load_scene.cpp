@@ -95,13 +95,9 @@ class ElementReader {
 
   /// A list of exactly n finite numbers (n = 0: any count of at least one).
   std::vector<double> numbers(const char* attr, size_t n, const std::string& text) {
-    const std::vector<std::string> pieces = split_list(text);
-    if (pieces.empty() || (n > 0 && pieces.size() != n))
-      fail(attr, "expected " + (n > 0 ? std::to_string(n) : std::string("some")) +
-                     " numbers, got '" + text + "'");
-    std::vector<double> out;
-    for (const std::string& p : pieces) out.push_back(to_number(attr, p, text));
-    return out;
+    NumberList list = parse_numbers(text, n);
+    if (!list.error.empty()) fail(attr, list.error);
+    return std::move(list.values);
   }
 
   /// A 3-vector "x,y,z", or fallback if absent.
@@ -133,15 +129,6 @@ class ElementReader {
   }
 
  private:
-  double to_number(const char* attr, const std::string& piece,
-                   const std::optional<std::string>& whole = std::nullopt) const {
-    const std::optional<double> v = parse_double(trim(piece));
-    if (!v)
-      fail(attr, "'" + piece + "'" + (whole ? " in '" + *whole + "'" : std::string()) +
-                     " is not a finite number");
-    return *v;
-  }
-
   const SourceText& src_;
   pugi::xml_node node_;
   std::set<std::string> consumed_;

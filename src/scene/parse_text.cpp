@@ -44,6 +44,26 @@ std::optional<double> parse_double(const std::string& text) {
   return v;
 }
 
+NumberList parse_numbers(const std::string& text, size_t n) {
+  NumberList out;
+  const std::vector<std::string> pieces = split_list(text);
+  if (pieces.empty() || (n > 0 && pieces.size() != n)) {
+    out.error = "expected " + (n > 0 ? std::to_string(n) : std::string("some")) + " numbers, got '" +
+                text + "'";
+    return out;
+  }
+  for (const std::string& p : pieces) {
+    const std::optional<double> v = parse_double(trim(p));
+    if (!v) {
+      out.error = "'" + p + "' in '" + text + "' is not a finite number";
+      out.values.clear();
+      return out;
+    }
+    out.values.push_back(*v);
+  }
+  return out;
+}
+
 std::optional<int> parse_int(const std::string& text) {
   int v = 0;
   const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);

@@ -20,6 +20,15 @@ std::vector<std::string> split_list(const std::string& text);
 /// A whole string as a finite double (decimal, a leading '+' allowed). Nothing otherwise.
 std::optional<double> parse_double(const std::string& text);
 
+/// A list of exactly n finite numbers (n = 0: any count of at least one), split as
+/// split_list does; error says why not ("expected 3 numbers, got '1,2'", "'x' in '1,x,3' is
+/// not a finite number") and is empty when values holds them.
+struct NumberList {
+  std::vector<double> values;
+  std::string error;
+};
+NumberList parse_numbers(const std::string& text, size_t n);
+
 /// A whole string as a decimal int. Nothing otherwise.
 std::optional<int> parse_int(const std::string& text);
 

@@ -51,17 +51,9 @@ void check_range(double v, const Range& r, const string& unit, const Complain& c
 }
 
 std::vector<double> read_numbers(const string& text, size_t n, const Complain& complain) {
-  const std::vector<string> pieces = split_list(text);
-  if (pieces.empty() || (n > 0 && pieces.size() != n))
-    fail(complain, "expected " + (n > 0 ? std::to_string(n) : string("some")) + " numbers, got '" +
-                       text + "'");
-  std::vector<double> out;
-  for (const string& p : pieces) {
-    const std::optional<double> v = parse_double(trim(p));
-    if (!v) fail(complain, "'" + p + "' in '" + text + "' is not a finite number");
-    out.push_back(*v);
-  }
-  return out;
+  NumberList list = parse_numbers(text, n);
+  if (!list.error.empty()) fail(complain, list.error);
+  return std::move(list.values);
 }
 
 string show_vec3(const glm::dvec3& v) {
@@ -430,15 +422,15 @@ std::vector<Setting<StyleChoice>> make_style_choice_settings() {
   using C = StyleChoice;
   std::vector<Setting<C>> t;
   t.push_back(text<C>({"", "style", "", ""}, SettingType::Text,
-                      "a <style> or preset for every kind of line", [](auto& c) -> auto& { return c.all; }));
+                      "a `<style>` or preset for every kind of line", [](auto& c) -> auto& { return c.all; }));
   t.push_back(text<C>({"", "silhouette-style", "", ""}, SettingType::Text,
-                      "a <style> or preset for silhouettes (wins over style)",
+                      "a `<style>` or preset for silhouettes (wins over `style`)",
                       [](auto& c) -> auto& { return c.silhouette; }));
   t.push_back(text<C>({"", "border-style", "", ""}, SettingType::Text,
-                      "a <style> or preset for borders (wins over style)",
+                      "a `<style>` or preset for borders (wins over `style`)",
                       [](auto& c) -> auto& { return c.border; }));
   t.push_back(text<C>({"", "crease-style", "", ""}, SettingType::Text,
-                      "a <style> or preset for creases (wins over style)",
+                      "a `<style>` or preset for creases (wins over `style`)",
                       [](auto& c) -> auto& { return c.crease; }));
   return t;
 }
@@ -447,7 +439,7 @@ std::vector<Setting<Style>> make_style_settings() {
   using St = Style;
   std::vector<Setting<St>> t;
   t.push_back(custom<St>({"style", "name", "", ""}, SettingType::Text, {},
-                         "the name <lines> and <mesh> choose it by (required)", ""));
+                         "the name `<lines>` and `<mesh>` choose it by (required)", ""));
   t.push_back(custom<St>({"style", "preset", "", ""}, SettingType::Choice, style_preset_names(),
                          "start from this preset, per kind (default: the plain line)", ""));
   t.push_back(choice<St>({"style", "mode", "", ""}, {"outline", "centerline"},
@@ -635,6 +627,11 @@ const std::vector<Setting<StyleChoice>>& style_choice_settings() {
 const std::vector<Setting<Style>>& style_settings() {
   static const std::vector<Setting<Style>> table = make_style_settings();
   return table;
+}
+
+const std::vector<std::string>& help_groups() {
+  static const std::vector<std::string> groups = {kCamera, kLines, kStyle, kLinking, kHatching};
+  return groups;
 }
 
 const Setting<Scene>* find_flag(const std::string& flag) {

@@ -73,8 +73,11 @@ struct Setting {
   /// default ("" when there is none to show).
   std::function<std::string(const T& t)> show;
 
-  /// "camera.fov" (element.attribute), or the flag for a command-line-only setting.
-  std::string name() const { return element.empty() ? flag : element + "." + attribute; }
+  /// "camera.fov" (element.attribute), the flag of a command-line-only setting, or the
+  /// attribute of one that belongs to several elements (the style choices).
+  std::string name() const {
+    return !element.empty() ? element + "." + attribute : !flag.empty() ? flag : attribute;
+  }
 };
 
 /// The settings of a Scene: the attributes of <camera>, <light>, <lines>, <link>, <output>
@@ -89,6 +92,9 @@ const std::vector<Setting<StyleChoice>>& style_choice_settings();
 /// The attributes of <style> that set a Style, each applied to all three kinds (name and
 /// preset are read apart: they choose the style rather than set it).
 const std::vector<Setting<Style>>& style_settings();
+
+/// The sections of `inkline render --help`, in order (Setting::group).
+const std::vector<std::string>& help_groups();
 
 /// The scene setting a command-line flag names, or null.
 const Setting<Scene>* find_flag(const std::string& flag);

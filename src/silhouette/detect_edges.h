@@ -1,5 +1,5 @@
 #pragma once
-// Edge classification, brute force over all edges (hybrid paper §2; design.md definitions).
+// Edge classification, brute force over all edges (hybrid paper §2; docs/design.md definitions).
 #include <vector>
 
 #include "core/camera.h"

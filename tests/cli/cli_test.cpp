@@ -113,6 +113,19 @@ TEST(cli, help_and_version) {
   EXPECT_EQ(run("--version", dir).code, 0);
 }
 
+// inkline settings lists every setting; --markdown prints the docs' tables.
+TEST(cli, settings_lists_every_setting) {
+  const std::string dir = inkline::test::fresh_dir("cli-settings");
+  CliRun r = run("settings", dir);
+  EXPECT_EQ(r.code, 0);
+  for (const char* s : {"camera.fov", "--fov", "link.angle", "--link-angle", "hatch.steps", "--visibility"})
+    EXPECT_NE(r.output.find(s), std::string::npos) << s;
+  r = run("settings --markdown", dir);
+  EXPECT_EQ(r.code, 0);
+  EXPECT_NE(r.output.find("<!-- settings:camera -->\n| attribute | type | default | meaning |"), std::string::npos);
+  EXPECT_EQ(run("settings --bogus", dir).code, 2);
+}
+
 // Each bad input: exit 2, one line naming the file and the problem, no output file, and a
 // file that was already there is left as it was.
 struct BadCase {

@@ -70,6 +70,21 @@ TEST(svg_diff, shifted_by_2px_fails_at_tol_1_and_passes_at_tol_3) {
   EXPECT_DOUBLE_EQ(d3.recall, 1.0);
 }
 
+// --tol 0 asks for the same geometry: the drawing itself matches, the same drawing moved by
+// a millionth of a pixel does not.
+TEST(svg_diff, tol_0_is_the_same_geometry) {
+  const SvgGeometry a = parse(kDrawing);
+  const DiffResult same = diff_geometry(a, a, {0.0, 1.0});
+  EXPECT_TRUE(same.pass);
+  EXPECT_DOUBLE_EQ(same.precision, 1.0);
+  EXPECT_DOUBLE_EQ(same.recall, 1.0);
+  const SvgGeometry moved = parse(std::string("<g transform=\"translate(0.000001,0)\">") + kDrawing + "</g>");
+  const DiffResult d = diff_geometry(a, moved, {0.0, 1.0});
+  EXPECT_FALSE(d.pass);
+  EXPECT_LT(d.precision, 0.5);
+  EXPECT_TRUE(diff_geometry(a, moved, {0.01, 1.0}).pass);
+}
+
 TEST(svg_diff, relative_and_absolute_commands_are_the_same_geometry) {
   const SvgGeometry a = parse(R"S(<path d="M 10 10 L 30 10 H 50 V 40 C 60 40 70 50 70 60 S 80 80 90 80 Q 95 70 90 60 T 80 40 Z"/>)S");
   const SvgGeometry b = parse(R"S(<path d="m10,10 l20,0 h20 v30 c10,0 20,10 20,20 s10,20 20,20 q5-10 0-20 t-10-20 z"/>)S");
@@ -152,8 +167,11 @@ TEST(svg_diff, reads_inklines_own_cairo_output) {
 TEST(svg_diff, cli_exit_codes) {
   const std::string a = write("a.svg", svg(kDrawing));
   const std::string b = write("b.svg", svg(std::string("<g transform=\"translate(2,0)\">") + kDrawing + "</g>"));
-  const std::string bad = write("bad-input.xml", "<svg><path d=");  // not .svg: the NaN scan parses *.svg
+  const std::string bad = write("bad-input.xml", "<svg><path d=");  // not well-formed XML
   EXPECT_EQ(run("diff " + a + " " + a), 0);
+  EXPECT_EQ(run("diff " + a + " " + a + " --tol 0 --min 1"), 0);
+  EXPECT_EQ(run("diff " + a + " " + b + " --tol 0"), 1);
+  EXPECT_EQ(run("diff " + a + " " + a + " --tol -1"), 2);
   EXPECT_EQ(run("diff " + a + " " + b + " --tol 1"), 1);
   EXPECT_EQ(run("diff " + a + " " + b + " --tol 3"), 0);
   EXPECT_EQ(run("diff " + a + " " + b + " --tol 1 --min 0.2 --json"), 0);

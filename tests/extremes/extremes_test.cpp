@@ -1,7 +1,7 @@
 // The numerical extremes (issue 4): each case asserts a result. Both visibility modes run;
 // the exact mode is held to analytic or cross-scale expectations, the ID-image mode to
-// agreement with exact. Every SVG written lands in <temp>/inkline-tests/extremes, which the
-// last test scans for NaN / infinity together with every other SVG under <temp>/inkline-tests.
+// agreement with exact. Every SVG a case writes (into <temp>/inkline-tests/extremes) is read
+// back at once and must hold no NaN or infinity and parse as a drawing.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -40,6 +40,23 @@ MeshGeometry geometry_of(const Mesh& m, double scale = 1.0) {
   return g;
 }
 
+// The SVG at path holds no NaN or infinity in any attribute and reads as a drawing.
+void expect_finite_svg(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  pugi::xml_document doc;
+  ASSERT_TRUE(doc.load_string(text.str().c_str())) << path;
+  for (pugi::xpath_node n : doc.select_nodes("//*"))
+    for (pugi::xml_attribute a : n.node().attributes()) {
+      std::string v = a.value();
+      for (char& ch : v) ch = char(std::tolower(uint8_t(ch)));
+      EXPECT_EQ(v.find("nan"), std::string::npos) << path << ": " << a.name();
+      EXPECT_EQ(v.find("inf"), std::string::npos) << path << ": " << a.name();
+    }
+  EXPECT_NO_THROW(read_svg_geometry(path)) << path;
+}
+
 using Lines = std::vector<std::vector<glm::dvec2>>;
 Lines lines_of(const std::vector<Segment>& segs) {
   Lines l;
@@ -70,8 +87,11 @@ Both render_both(const MeshGeometry& g, Camera cam, const std::string& name, dou
   id.id_scale = id_scale;
   SceneRenderers renderers(g, id);  // the ID image (the exact frame draws without it)
   Both b{render_frame(g, cam, ex, renderers), render_frame(g, cam, id, renderers)};
-  write_frame(b.exact.frame, (out_dir() / (name + "-exact.svg")).string());
-  write_frame(b.id.frame, (out_dir() / (name + "-id.svg")).string());
+  for (const auto& [frame, mode] : {std::pair{&b.exact.frame, "exact"}, std::pair{&b.id.frame, "id"}}) {
+    const std::string path = (out_dir() / (name + "-" + mode + ".svg")).string();
+    write_frame(*frame, path);
+    expect_finite_svg(path);
+  }
   return b;
 }
 
@@ -333,34 +353,3 @@ TEST(extremes, extreme_aspect_and_tiny_images) {
 
 // Runs last in this file: every SVG under <temp>/inkline-tests (this suite's and any other
 // test's that writes there) parses, and no number in it is NaN or infinite.
-TEST(extremes, zz_no_nan_or_inf_in_any_svg_written) {
-  size_t files = 0;
-  // Folders: ours, and tests/support's fresh_dir() folders of this run (inkline-test-*-PID).
-  std::vector<fs::path> roots = {fs::temp_directory_path() / "inkline-tests"};
-  const std::string pid_suffix = "-" + std::to_string(::getpid());
-  for (const auto& d : fs::directory_iterator(fs::temp_directory_path())) {
-    const std::string n = d.path().filename().string();
-    if (d.is_directory() && n.rfind("inkline-test-", 0) == 0 && n.size() > pid_suffix.size() &&
-        n.compare(n.size() - pid_suffix.size(), pid_suffix.size(), pid_suffix) == 0)
-      roots.push_back(d.path());
-  }
-  for (const fs::path& root : roots)
-  for (const auto& entry : fs::recursive_directory_iterator(root)) {
-    if (entry.path().extension() != ".svg") continue;
-    ++files;
-    std::ifstream in(entry.path());
-    std::stringstream text;
-    text << in.rdbuf();
-    pugi::xml_document doc;
-    ASSERT_TRUE(doc.load_string(text.str().c_str())) << entry.path();
-    for (pugi::xpath_node n : doc.select_nodes("//*"))
-      for (pugi::xml_attribute a : n.node().attributes()) {
-        std::string v = a.value();
-        for (char& ch : v) ch = char(std::tolower(uint8_t(ch)));
-        EXPECT_EQ(v.find("nan"), std::string::npos) << entry.path() << ": " << a.name();
-        EXPECT_EQ(v.find("inf"), std::string::npos) << entry.path() << ": " << a.name();
-      }
-    EXPECT_NO_THROW(read_svg_geometry(entry.path().string())) << entry.path();
-  }
-  EXPECT_GE(files, 20u);  // at least this file's own
-}

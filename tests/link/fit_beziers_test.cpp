@@ -56,7 +56,9 @@ TEST(fit_beziers, stays_within_the_bound) {
       EXPECT_EQ(c.front(), pl.front());
       EXPECT_EQ(c.back(), pl.back());
       EXPECT_LE(curve_error(c, pl, false), err * 1.02);
-      if (err >= 0.5) EXPECT_LT((c.size() - 1) / 3, pl.size() / 2);  // noise 0.3 px: 0.25 needs many
+      if (err >= 0.5) {
+        EXPECT_LT((c.size() - 1) / 3, pl.size() / 2);  // noise 0.3 px: 0.25 needs many
+      }
     }
   }
 }

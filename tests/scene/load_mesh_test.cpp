@@ -83,7 +83,7 @@ TEST_P(SampleMesh, loads_with_known_counts) {
   EXPECT_EQ(m.report.non_manifold_faces, 0u);
 }
 
-// Measured with this loader; the border counts agree with design.md. The closed genus-0
+// Measured with this loader; the border counts agree with docs/design.md. The closed genus-0
 // meshes satisfy V - E + F = 2.
 INSTANTIATE_TEST_SUITE_P(load_mesh, SampleMesh,
                          testing::Values(KnownCounts{"triceratops", 2832, 5660, 8490, 0},
