@@ -2,8 +2,8 @@
 # inkline's one entry point on a fresh Debian 12 machine:
 #   ./setup.sh demo   install what is missing, build the Release inkline program (only it),
 #                     render the default sample scene
-#   ./setup.sh test   install what is missing, build Release and Debug (ASan + UBSan), run
-#                     the whole test suite through CTest on both
+#   ./setup.sh test   install what is missing (and the test-only packages), build Release and
+#                     Debug (ASan + UBSan), run the whole test suite through CTest on both
 #   ./setup.sh build  install what is missing and build Release only
 # Idempotent: packages already installed, meshes already unpacked and builds up to date
 # are left alone.
@@ -13,10 +13,13 @@ cd "$(dirname "${BASH_SOURCE[0]}")"
 PACKAGES=(build-essential cmake ninja-build pkg-config
           libopenmesh-dev libcgal-dev libglm-dev libosmesa6-dev libcairo2-dev libpugixml-dev
           libgtest-dev libbenchmark-dev libcgal-demo)
+# Only the tests use these: chromium plays the animated SVG of a sequence, poppler-utils'
+# pdfinfo counts a sequence PDF's pages.
+TEST_PACKAGES=(chromium poppler-utils)
 
-install_packages() {
+install_packages() {  # install_packages PACKAGE...: those not installed yet
   local missing=()
-  for p in "${PACKAGES[@]}"; do
+  for p in "$@"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
   done
   [ ${#missing[@]} -eq 0 ] && return 0
@@ -41,7 +44,11 @@ case "$cmd" in
   *) echo "usage: ./setup.sh [demo|test|build]" >&2; exit 2 ;;
 esac
 
-install_packages
+if [ "$cmd" = test ]; then
+  install_packages "${PACKAGES[@]}" "${TEST_PACKAGES[@]}"
+else
+  install_packages "${PACKAGES[@]}"
+fi
 bash samples/fetch-meshes.sh
 case "$cmd" in
   demo)
