@@ -8,6 +8,10 @@ namespace inkline::limits {
 constexpr int kMaxImageSidePx = 65536;
 /// Largest id-scale (ID-image resolution ÷ output resolution) [1].
 constexpr double kMaxIdScale = 64.0;
+/// Largest frame number of an animation, and most frames one run renders.
+constexpr int kMaxFrameNumber = 9999999;
+/// Largest --fps [frames per second].
+constexpr double kMaxFps = 1000.0;
 /// Largest side of a PGM texture profile [px] (docs/styles.md).
 constexpr long kMaxTextureSidePx = 65536;
 

@@ -4,6 +4,8 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <set>
 #include <unistd.h>
 
 #include "core/errors.h"
@@ -12,8 +14,34 @@ namespace fs = std::filesystem;
 
 namespace inkline {
 
+namespace {
+
+const char* const kTempSuffix = ".tmp-";
+
+}  // namespace
+
 TempFile::TempFile(std::string target) : target_(std::move(target)) {
-  path_ = target_ + ".tmp-" + std::to_string(::getpid());
+  path_ = target_ + kTempSuffix + std::to_string(::getpid());
+}
+
+void remove_stale_temporaries(const std::vector<std::string>& targets) {
+  std::map<fs::path, std::set<std::string>> by_folder;  // folder -> target file names
+  for (const std::string& target : targets) {
+    const fs::path t(target);
+    by_folder[t.parent_path().empty() ? fs::path(".") : t.parent_path()].insert(t.filename().string());
+  }
+  const std::string ours = std::to_string(::getpid());
+  for (const auto& [dir, names] : by_folder) {
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(dir, ec)) {
+      const std::string name = e.path().filename().string();
+      const size_t at = name.rfind(kTempSuffix);
+      if (at == std::string::npos || !names.count(name.substr(0, at))) continue;
+      const std::string pid = name.substr(at + std::strlen(kTempSuffix));
+      if (pid.empty() || pid == ours || pid.find_first_not_of("0123456789") != std::string::npos) continue;
+      fs::remove(e.path(), ec);
+    }
+  }
 }
 
 TempFile::~TempFile() {

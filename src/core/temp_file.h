@@ -3,6 +3,7 @@
 // target folder, then rename over the target. Nothing the user had is replaced by a
 // half-written file.
 #include <string>
+#include <vector>
 
 namespace inkline {
 
@@ -24,6 +25,11 @@ class TempFile {
 
 /// Creates the parent folders of path; throws InputError naming path when it cannot.
 void make_parent_folders(const std::string& path);
+
+/// Removes the temporary files TempFile left behind for these targets in other processes (a
+/// run killed before it could commit or clean up): "TARGET.tmp-PID" for any PID but ours.
+/// Each folder is listed once.
+void remove_stale_temporaries(const std::vector<std::string>& targets);
 
 /// Writes text (or any bytes) to path through a TempFile (parent folders created).
 void write_text_file(const std::string& path, const std::string& text);

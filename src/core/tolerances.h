@@ -156,6 +156,18 @@ constexpr double kSupercoverSlackPx = 1e-9;  // [output px]
 constexpr double kToneErrorBlurSigmaPx = 2.0;  // [output px]
 
 // ---------------------------------------------------------------------------------------
+// Animation.
+
+/// Two unit vectors (rotation axes, directions) whose cross product is shorter than this
+/// count as parallel: keys about one axis interpolate by their angle, and the rotation
+/// between two opposite directions picks an axis of its own.
+constexpr double kParallelSine = 1e-9;  // [1]
+/// A mesh motion whose linear part has columns orthogonal and of equal length within this
+/// fraction of their squared length is a rotation times a uniform scale: it keeps the angles
+/// between face normals, so the edges' normal cosines are kept as they were at rest.
+constexpr double kSimilarityRel = 1e-12;  // [1]
+
+// ---------------------------------------------------------------------------------------
 // inkline diff.
 
 /// `inkline diff --tol 0` asks for the same geometry: points match when within this of the

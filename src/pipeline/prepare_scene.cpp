@@ -12,11 +12,17 @@
 #include "scene/load_mesh.h"
 
 namespace inkline {
+namespace {
 
-Camera frame_bounds(const Camera& base, glm::dvec3 lo, glm::dvec3 hi) {
+/// Rounds of aiming and placing frame_outline takes (perspective: the outline's size is
+/// nearly inverse to the distance, so each round leaves a small fraction of the error).
+constexpr int kOutlineRounds = 6;
+
+}  // namespace
+
+Camera frame_sphere(const Camera& base, glm::dvec3 centre, double radius) {
   Camera cam = base;
-  const glm::dvec3 centre = (lo + hi) * 0.5;
-  const double radius = std::max(glm::length(hi - lo) * 0.5, tol::kMinBoundsRadius);
+  radius = std::max(radius, tol::kMinBoundsRadius);
   const double fovy = radians(cam.fovy_deg);
   const double fovx = 2.0 * std::atan(std::tan(fovy / 2.0) * cam.width / cam.height);
   const double half = std::min(fovy, fovx) / 2.0;
@@ -25,6 +31,48 @@ Camera frame_bounds(const Camera& base, glm::dvec3 lo, glm::dvec3 hi) {
   cam.up = {0.0, 0.0, 1.0};
   cam.eye = centre + dir * (radius / std::sin(half));
   cam.ortho_height = 2.0 * radius * std::max(1.0, double(cam.height) / cam.width);
+  return cam;
+}
+
+Camera frame_bounds(const Camera& base, glm::dvec3 lo, glm::dvec3 hi) {
+  return frame_sphere(base, (lo + hi) * 0.5, glm::length(hi - lo) * 0.5);
+}
+
+Camera frame_outline(const Camera& base, const MeshGeometry& g) {
+  Camera cam = frame_bounds(base, g.bbox_min, g.bbox_max);
+  const glm::dvec3 centre = (g.bbox_min + g.bbox_max) * 0.5;
+  const double radius = glm::length(g.bbox_max - g.bbox_min) * 0.5;
+  const double fill = 1.0 - 2.0 * kAutoFrameMargin;  // of [-1, 1] in NDC, each way
+  // Each round: aim at the projected outline's centre and scale the distance (or the
+  // orthographic height) by how much the outline overfills; perspective converges in a few.
+  for (int round = 0; round < kOutlineRounds; ++round) {
+    const Camera c = with_depth_range(cam, centre, radius);
+    const glm::dmat4 vp = c.view_projection();
+    glm::dvec2 lo(INFINITY), hi(-INFINITY);
+    for (const glm::dvec3& p : g.positions) {
+      const glm::dvec4 q = vp * glm::dvec4(p, 1.0);
+      if (q.w <= tol::kMinClipW) continue;
+      const glm::dvec2 ndc(q.x / q.w, q.y / q.w);
+      lo = glm::min(lo, ndc), hi = glm::max(hi, ndc);
+    }
+    const glm::dvec2 mid = (lo + hi) * 0.5, half_extent = (hi - lo) * 0.5;
+    const double over = std::max(half_extent.x, half_extent.y) / fill;
+    if (!(over > 0.0) || !std::isfinite(over)) return cam;  // an outline that is a point
+    const glm::dvec3 view = cam.view_dir(), right = glm::normalize(glm::cross(view, cam.up));
+    const glm::dvec3 up = glm::cross(right, view);
+    if (cam.orthographic) {
+      const double h = cam.ortho_height / 2.0, w = h * cam.width / cam.height;
+      const glm::dvec3 shift = right * (mid.x * w) + up * (mid.y * h);
+      cam.eye += shift, cam.target += shift;
+      cam.ortho_height *= over;
+      continue;
+    }
+    const double d = glm::length(cam.target - cam.eye);
+    const double ty = std::tan(radians(cam.fovy_deg) / 2.0), tx = ty * cam.width / cam.height;
+    const glm::dvec3 shift = right * (mid.x * tx * d) + up * (mid.y * ty * d);
+    cam.target += shift;
+    cam.eye = cam.target - view * (d * over);
+  }
   return cam;
 }
 
@@ -51,9 +99,7 @@ PreparedScene prepare_scene(const Scene& scene) {
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
       throw InputError(scene.source, "a mesh transform makes coordinates non-finite");
 
-  out.camera = scene.camera_given ? scene.camera
-                                  : frame_bounds(scene.camera, out.geometry.bbox_min,
-                                                 out.geometry.bbox_max);
+  out.camera = scene.camera_given ? scene.camera : frame_outline(scene.camera, out.geometry);
   out.camera = with_scene_depth_range(out.camera, out.geometry);
   out.load_ms = timer.ms();
   return out;

@@ -20,10 +20,23 @@ struct PreparedScene {
 /// Throws InputError for bad meshes or a scene with no faces left.
 PreparedScene prepare_scene(const Scene& scene);
 
-/// The automatic camera: looks at the bounding-box centre from the direction of the
-/// default eye (2.5, -2.5, 1.8), z up, at the given fovy, from the distance at which the
-/// bounding sphere just fits the narrower field of view.
+/// The automatic camera around a sphere: looks at its centre from the direction of the
+/// default eye (2.5, -2.5, 1.8), z up, at base's fovy, from the distance at which the sphere
+/// just fits the narrower field of view (orthographic: the view's height holds it). What a
+/// sequence is framed by, so that it does not zoom as its meshes turn.
+Camera frame_sphere(const Camera& base, glm::dvec3 centre, double radius);
+
+/// frame_sphere around the bounding box's sphere.
 Camera frame_bounds(const Camera& base, glm::dvec3 bbox_min, glm::dvec3 bbox_max);
+
+/// The automatic camera of a still: from the direction of the default eye, z up, aimed and
+/// placed so that the projected outline of g's vertices fills the image but for a margin of
+/// kAutoFrameMargin of its width and height on each side (the narrower way fits; a model
+/// whose outline is a point keeps frame_bounds' camera).
+Camera frame_outline(const Camera& base, const MeshGeometry& g);
+
+/// The margin frame_outline leaves on each side, as a fraction of the image's size.
+constexpr double kAutoFrameMargin = 0.05;  // [1]
 
 /// Near/far planes from the geometry's bounding sphere (those left at 0 in cam).
 Camera with_scene_depth_range(const Camera& cam, const MeshGeometry& g);

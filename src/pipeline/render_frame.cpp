@@ -56,7 +56,7 @@ void add_counts(FrameStats& st, const MeshGeometry& g, const DetectedEdges& dete
 }  // namespace
 
 FrameResult render_frame(const MeshGeometry& g, const Camera& cam, const FrameOptions& opt,
-                         SceneRenderers& renderers, int frame_number) {
+                         SceneRenderers& renderers, int frame_number, const FrameState& state) {
   FrameResult out;
   FrameStats& st = out.stats;
   st.frame = frame_number;
@@ -80,9 +80,11 @@ FrameResult render_frame(const MeshGeometry& g, const Camera& cam, const FrameOp
   t.restart();  // the lines layer: plain pen strokes, or the chosen styles (hybrid §6)
   Layer lines = make_layer(LayerKind::Lines, "lines");
   lines.edges = opt.detect.kinds;
+  out.state = state;
   if (opt.style.enabled) {
     const StyleFrame cues = style_frame(g, cam);
-    lines.strokes = stylize_paths(linked.paths, cues, /*first=*/cues, opt.style);  // a still is its own first frame
+    if (!out.state.first_cues) out.state.first_cues = cues;  // a first frame is its own reference
+    lines.strokes = stylize_paths(linked.paths, cues, *out.state.first_cues, opt.style);
     st.add_ms("stylize", t.ms());
   } else {
     lines.strokes = path_strokes(linked.paths, opt.line_width_px, opt.link.smooth_px);

@@ -12,6 +12,7 @@
 #include "core/segment.h"
 #include "hatch/place_strokes.h"
 #include "options/frame_options.h"
+#include "pipeline/frame_state.h"
 #include "pipeline/stats.h"
 #include "raster/scene_renderers.h"
 
@@ -22,13 +23,16 @@ struct FrameResult {
   std::vector<Segment> segments;
   std::vector<Path> paths;  // the linked segments: one stroke of the "lines" layer each
   FrameStats stats;  // ms.detect, ms.id_image, ms.visibility, counts …
-  std::vector<HatchStroke> hatch_strokes;  // the hatching strokes list (for a FrameState)
+  std::vector<HatchStroke> hatch_strokes;  // the hatching strokes list
+  FrameState state;  // what this frame hands to the next
 };
 
 /// Renders one frame of g seen by cam (near/far set) with the options opt, drawing with
 /// renderers, which must have been made from g for what opt needs (renderer_needs(opt);
-/// InternalError otherwise).
+/// InternalError otherwise) and hold g as it is now (SceneRenderers::move_to). state: what
+/// the previous frame of a sequence handed on (empty for a still).
 FrameResult render_frame(const MeshGeometry& g, const Camera& cam, const FrameOptions& opt,
-                         SceneRenderers& renderers, int frame_number = 1);
+                         SceneRenderers& renderers, int frame_number = 1,
+                         const FrameState& state = {});
 
 }  // namespace inkline

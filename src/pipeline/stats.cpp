@@ -56,14 +56,25 @@ double FrameStats::get_count(const std::string& key, double fallback) const {
   return find(counts, key, fallback);
 }
 
-std::string stats_json(const std::vector<FrameStats>& frames) {
+std::string stats_json(const std::vector<FrameStats>& frames, const SequenceStats* sequence) {
   std::string out = "{\"frames\": [";
   for (size_t i = 0; i < frames.size(); ++i) {
     if (i) out += ",";
     out += "\n  {\"frame\": " + std::to_string(frames[i].frame) + ", \"ms\": " +
            object(frames[i].ms) + ", \"counts\": " + object(frames[i].counts) + "}";
   }
-  return out + "\n]}\n";
+  out += "\n]";
+  if (sequence) {
+    const SequenceStats& s = *sequence;
+    const double render_ms = s.frames_ms - s.writing_ms;
+    out += ",\n\"sequence\": " + object({{"frames", double(s.frames)},
+                                          {"total_ms", s.total_ms},
+                                          {"load_ms", s.load_ms},
+                                          {"gl_setup_ms", s.gl_setup_ms},
+                                          {"fps", s.frames_ms > 0.0 ? s.frames * 1000.0 / s.frames_ms : 0.0},
+                                          {"fps_without_writing", render_ms > 0.0 ? s.frames * 1000.0 / render_ms : 0.0}});
+  }
+  return out + "}\n";
 }
 
 }  // namespace inkline

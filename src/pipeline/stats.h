@@ -25,7 +25,19 @@ struct FrameStats {
   double get_count(const std::string& key, double fallback = -1) const;
 };
 
-/// {"frames": [{"frame": 1, "ms": {…}, "counts": {…}}, …]}
-std::string stats_json(const std::vector<FrameStats>& frames);
+/// The figures of a whole sequence.
+struct SequenceStats {
+  int frames = 0;            // frames rendered (not those --resume skipped)
+  double load_ms = 0.0;      // loading the meshes, once
+  double gl_setup_ms = 0.0;  // making the renderers, once
+  double total_ms = 0.0;     // the whole run, from the start of the process to the last file
+  double frames_ms = 0.0;    // rendering and writing the frames (after load and GL set-up)
+  double writing_ms = 0.0;   // of which writing files
+};
+
+/// {"frames": [{"frame": 1, "ms": {…}, "counts": {…}}, …]}, and for a sequence
+/// "sequence": {"frames", "total_ms", "load_ms", "gl_setup_ms", "fps" (frames per second of
+/// rendering and writing), "fps_without_writing"}.
+std::string stats_json(const std::vector<FrameStats>& frames, const SequenceStats* sequence = nullptr);
 
 }  // namespace inkline

@@ -35,6 +35,15 @@ void main() {
 static_assert(std::endian::native == std::endian::little,
               "ID bytes are read back as little-endian words");
 
+// Positions as uploaded: relative to origin (float precision at large offsets).
+std::vector<float> positions_relative_to(const MeshGeometry& g, glm::dvec3 origin) {
+  std::vector<float> xyz;
+  xyz.reserve(g.positions.size() * 3);
+  for (const auto& p : g.positions)
+    for (int k = 0; k < 3; ++k) xyz.push_back(float(p[k] - origin[k]));
+  return xyz;
+}
+
 }  // namespace
 
 struct GlIdRasterizer::Impl {
@@ -59,11 +68,7 @@ GlIdRasterizer::GlIdRasterizer(const MeshGeometry& g) : impl_(std::make_unique<I
   m.edge_vertices.reserve(g.edges.size());
   for (const MeshEdge& e : g.edges) m.edge_vertices.emplace_back(e.v0, e.v1);
 
-  std::vector<float> xyz;
-  xyz.reserve(g.positions.size() * 3);
-  for (const auto& p : g.positions)
-    for (int k = 0; k < 3; ++k) xyz.push_back(float(p[k] - m.origin[k]));
-
+  const std::vector<float> xyz = positions_relative_to(g, m.origin);
   glGenVertexArrays(1, &m.vao);
   glBindVertexArray(m.vao);
   glGenBuffers(1, &m.positions);
@@ -103,6 +108,17 @@ GlIdRasterizer::~GlIdRasterizer() {
   glDeleteBuffers(1, &m.edge_indices);
   glDeleteVertexArrays(1, &m.vao);
   m.program.reset();
+}
+
+void GlIdRasterizer::move_to(const MeshGeometry& g) {
+  shared_gl_context().make_current();
+  Impl& m = *impl_;
+  if (g.n_faces() != m.n_faces || g.n_edges() != m.edge_vertices.size())
+    throw InternalError("inkline: the ID rasterizer was moved to other geometry");
+  const std::vector<float> xyz = positions_relative_to(g, m.origin);
+  glBindBuffer(GL_ARRAY_BUFFER, m.positions);
+  glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(xyz.size() * sizeof(float)), xyz.data());
+  gl::check("moving the mesh");
 }
 
 IdImage GlIdRasterizer::render(const Camera& cam, const std::vector<FeatureEdge>& features,

@@ -18,6 +18,8 @@ class GlIdRasterizer final : public IdRasterizer {
 
   IdImage render(const Camera& cam, const std::vector<FeatureEdge>& features,
                  double id_scale) override;
+  /// Uploads g's positions over the old ones (g must have the same vertices, faces, edges).
+  void move_to(const MeshGeometry& g) override;
 
  private:
   struct Impl;

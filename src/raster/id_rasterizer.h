@@ -6,6 +6,7 @@
 
 #include "core/camera.h"
 #include "core/feature_edge.h"
+#include "core/mesh_geometry.h"
 #include "raster/id_image.h"
 
 namespace inkline {
@@ -21,6 +22,10 @@ class IdRasterizer {
   /// the IDs would exceed 32 bits.
   virtual IdImage render(const Camera& cam, const std::vector<FeatureEdge>& features,
                          double id_scale) = 0;
+
+  /// The geometry moved (the same faces and edges at new positions, e.g. the next frame of
+  /// an animation): what later images draw.
+  virtual void move_to(const MeshGeometry& g) = 0;
 };
 
 }  // namespace inkline

@@ -20,12 +20,18 @@ SceneRenderers::SceneRenderers(const MeshGeometry& g, std::unique_ptr<IdRasteriz
                                const RendererNeeds& needs)
     : ids_(std::move(ids)) {
   if (!needs.shading) return;
+  smooth_angle_deg_ = needs.tone.smooth_angle_deg;
   shaded_ = std::make_unique<ShadedMesh>(g, needs.tone.smooth_angle_deg);
   tone_ = std::make_unique<ToneRenderer>(*shaded_, needs.tone);
   direction_ = std::make_unique<DirectionRenderer>(*shaded_);
 }
 
 SceneRenderers::~SceneRenderers() = default;
+
+void SceneRenderers::move_to(const MeshGeometry& g) {
+  if (ids_) ids_->move_to(g);
+  if (shaded_) shaded_->move_to(g, smooth_angle_deg_);
+}
 
 IdRasterizer& SceneRenderers::ids() {
   if (!ids_) throw InternalError("inkline: no ID rasterizer: the scene's renderers were made for exact visibility");

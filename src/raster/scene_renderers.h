@@ -38,6 +38,9 @@ class SceneRenderers {
   SceneRenderers(const SceneRenderers&) = delete;
   SceneRenderers& operator=(const SceneRenderers&) = delete;
 
+  /// The geometry moved (the same meshes at a new pose): every renderer draws it from now on.
+  void move_to(const MeshGeometry& g);
+
   bool has_ids() const { return ids_ != nullptr; }
   bool has_shading() const { return tone_ != nullptr; }
   /// The renderers; each throws InternalError when the scene was made without it.
@@ -50,6 +53,7 @@ class SceneRenderers {
   std::unique_ptr<ShadedMesh> shaded_;  // before the renderers that draw it (destroyed after)
   std::unique_ptr<ToneRenderer> tone_;
   std::unique_ptr<DirectionRenderer> direction_;
+  double smooth_angle_deg_ = 0.0;  // of the shaded mesh
 };
 
 }  // namespace inkline

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "core/errors.h"
 #include "core/math.h"
 #include "raster/gl.h"
 #include "raster/gl_context.h"
@@ -45,10 +46,7 @@ std::vector<glm::vec3> corner_normals(const MeshGeometry& g, double smooth_angle
   return out;
 }
 
-ShadedMesh::ShadedMesh(const MeshGeometry& g, double smooth_angle_deg) {
-  shared_gl_context().make_current();
-  origin_ = (g.bbox_min + g.bbox_max) * 0.5;
-  radius_ = 0.5 * glm::length(g.bbox_max - g.bbox_min);
+std::vector<float> ShadedMesh::vertex_data(const MeshGeometry& g, double smooth_angle_deg) const {
   const std::vector<glm::vec3> normals = corner_normals(g, smooth_angle_deg);
   std::vector<float> data;
   data.reserve(g.n_faces() * 18);
@@ -58,6 +56,14 @@ ShadedMesh::ShadedMesh(const MeshGeometry& g, double smooth_angle_deg) {
       const glm::vec3 n = normals[fi * 3 + k];
       data.insert(data.end(), {float(p.x), float(p.y), float(p.z), n.x, n.y, n.z});
     }
+  return data;
+}
+
+ShadedMesh::ShadedMesh(const MeshGeometry& g, double smooth_angle_deg) {
+  shared_gl_context().make_current();
+  origin_ = (g.bbox_min + g.bbox_max) * 0.5;
+  radius_ = 0.5 * glm::length(g.bbox_max - g.bbox_min);
+  const std::vector<float> data = vertex_data(g, smooth_angle_deg);
   n_vertices_ = GLsizei(g.n_faces() * 3);
   glGenVertexArrays(1, &vao_);
   glBindVertexArray(vao_);
@@ -71,6 +77,17 @@ ShadedMesh::ShadedMesh(const MeshGeometry& g, double smooth_angle_deg) {
   glEnableVertexAttribArray(1);
   glBindVertexArray(0);
   gl::check("uploading the shaded mesh");
+}
+
+void ShadedMesh::move_to(const MeshGeometry& g, double smooth_angle_deg) {
+  shared_gl_context().make_current();
+  if (GLsizei(g.n_faces() * 3) != n_vertices_) throw InternalError("inkline: the shaded mesh was moved to other geometry");
+  const glm::dvec3 centre = (g.bbox_min + g.bbox_max) * 0.5;
+  radius_ = 0.5 * glm::length(g.bbox_max - g.bbox_min) + glm::length(centre - origin_);
+  const std::vector<float> data = vertex_data(g, smooth_angle_deg);
+  glBindBuffer(GL_ARRAY_BUFFER, buffer_);
+  glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(data.size() * sizeof(float)), data.data());
+  gl::check("moving the shaded mesh");
 }
 
 ShadedMesh::~ShadedMesh() {

@@ -24,10 +24,15 @@ class ShadedMesh {
   ShadedMesh& operator=(const ShadedMesh&) = delete;
 
   void draw() const;  // all its triangles, with the bound program
+  /// Uploads g's positions and normals over the old ones (the same faces, moved); the radius
+  /// grows to enclose them from the origin, which stays.
+  void move_to(const MeshGeometry& g, double smooth_angle_deg);
   glm::dvec3 origin() const { return origin_; }  // bounding-box centre [world]
   double radius() const { return radius_; }      // half the bounding-box diagonal [world units]
 
  private:
+  std::vector<float> vertex_data(const MeshGeometry& g, double smooth_angle_deg) const;
+
   unsigned vao_ = 0, buffer_ = 0;  // GLuint
   int n_vertices_ = 0;
   glm::dvec3 origin_{0.0};

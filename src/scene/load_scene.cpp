@@ -339,6 +339,77 @@ void read_output(ElementReader& r, Scene& scene) {
   read_children(r, kOutputElements, scene);
 }
 
+// ---------------------------------------------------------------------------------------
+// <animation> and its keys.
+
+/// Adds a key at rec.frame to a channel when the element has the attribute.
+template <class T>
+void add_key(ElementReader& r, const char* attr, int frame, const T& value, std::vector<Key<T>>& keys) {
+  if (!r.has(attr)) return;
+  for (const Key<T>& k : keys)
+    if (k.frame == frame) r.fail(attr, "frame " + std::to_string(frame) + " is keyed twice");
+  keys.push_back({frame, value});
+}
+
+/// <camera-key frame eye target up fov/>
+void read_camera_key(ElementReader& r, Animation& a) {
+  KeyRecord k;
+  read_settings(r, key_settings(), k, "camera-key");
+  add_key(r, "eye", k.frame, k.eye, a.eye);
+  add_key(r, "target", k.frame, k.target, a.target);
+  add_key(r, "up", k.frame, k.up, a.up);
+  add_key(r, "fov", k.frame, k.fov, a.fov);
+  if (!r.has("eye") && !r.has("target") && !r.has("up") && !r.has("fov"))
+    r.fail("keys nothing: give eye, target, up or fov");
+  no_children(r);
+}
+
+/// <light-key frame direction/>
+void read_light_key(ElementReader& r, Animation& a) {
+  KeyRecord k;
+  read_settings(r, key_settings(), k, "light-key");
+  if (!r.has("direction")) r.fail("missing required attribute 'direction'");
+  add_key(r, "direction", k.frame, k.direction, a.light);
+  no_children(r);
+}
+
+/// <mesh-key mesh frame translate rotate-axis rotate scale/>
+void read_mesh_key(ElementReader& r, Animation& a) {
+  KeyRecord k;
+  read_settings(r, key_settings(), k, "mesh-key");
+  if (r.has("rotate-axis") && !r.has("rotate")) r.fail("rotate-axis", "needs 'rotate', the angle");
+  auto m = std::find_if(a.meshes.begin(), a.meshes.end(), [&](const MeshKeys& mk) { return mk.mesh == uint32_t(k.mesh); });
+  if (m == a.meshes.end()) m = a.meshes.insert(a.meshes.end(), MeshKeys{uint32_t(k.mesh), {}, {}, {}});
+  add_key(r, "translate", k.frame, k.translate, m->translate);
+  add_key(r, "rotate", k.frame, Rotation{k.rotate_axis, k.rotate_deg}, m->rotate);
+  add_key(r, "scale", k.frame, k.scale, m->scale);
+  if (!r.has("translate") && !r.has("rotate") && !r.has("scale"))
+    r.fail("keys nothing: give translate, rotate or scale");
+  no_children(r);
+}
+
+const ElementTable<Animation> kAnimationElements = {
+    {"camera-key", {read_camera_key, true}},
+    {"light-key", {read_light_key, true}},
+    {"mesh-key", {read_mesh_key, true}},
+};
+
+template <class T>
+void sort_keys(std::vector<Key<T>>& keys) {
+  std::sort(keys.begin(), keys.end(), [](const Key<T>& a, const Key<T>& b) { return a.frame < b.frame; });
+}
+
+/// <animation frames fps interpolation turntable orbit zoom light-turn> keys… </animation>
+void read_animation(ElementReader& r, Scene& scene) {
+  read_settings(r, scene_settings(), scene, "animation");
+  Animation& a = scene.animation;
+  read_children(r, kAnimationElements, a);
+  for (auto* keys : {&a.eye, &a.target, &a.up, &a.light}) sort_keys(*keys);
+  sort_keys(a.fov);
+  for (MeshKeys& m : a.meshes) sort_keys(m.translate), sort_keys(m.rotate), sort_keys(m.scale);
+  std::sort(a.meshes.begin(), a.meshes.end(), [](const MeshKeys& x, const MeshKeys& y) { return x.mesh < y.mesh; });
+}
+
 /// A file a style names, resolved against the scene file's folder (absolute paths stay).
 void resolve_style_file(const Scene& scene, std::string& file) {
   if (!file.empty()) file = resolve_mesh_path(scene.source, file);
@@ -377,6 +448,7 @@ const ElementTable<Scene> kSceneElements = {
     {"output", {read_output, false}},
     {"style", {read_style, true}},
     {"hatch", {read_hatch, false}},
+    {"animation", {read_animation, false}},
 };
 
 // ---------------------------------------------------------------------------------------
@@ -435,6 +507,10 @@ Scene load_scene(const std::string& path) {
   scene.source = path;
   read_children(root, kSceneElements, scene);
   if (scene.meshes.empty()) root.fail("no <mesh>: a scene needs at least one");
+  for (const MeshKeys& m : scene.animation.meshes)
+    if (m.mesh >= scene.meshes.size())
+      root.fail("<mesh-key mesh=\"" + std::to_string(m.mesh) + "\">: the scene has " +
+                std::to_string(scene.meshes.size()) + " mesh(es), counted from 0");
   return scene;
 }
 

@@ -9,6 +9,7 @@
 #include <glm/glm.hpp>
 
 #include "core/camera.h"
+#include "options/animation.h"
 #include "options/frame_options.h"
 #include "options/style.h"
 
@@ -41,6 +42,10 @@ struct OutputOptions {
   std::string name;                          // <output name>: one file name.FORMAT per format
   std::vector<std::string> formats{"svg"};   // <output formats>, with name
   std::vector<std::string> files;            // <file pattern>…, in order
+  /// A sequence into one .svg file without #### plays as an animation (--animate).
+  bool animate = false;
+  /// Frames whose files exist already are not rendered again (--resume).
+  bool resume = false;
   /// name.FORMAT for each format (when there is a name), then files.
   std::vector<std::string> patterns() const {
     std::vector<std::string> out;
@@ -62,6 +67,10 @@ struct Scene {
   StyleChoice line_styles;            // <lines style silhouette-style …>: every mesh
   std::map<std::string, KindStyles> styles;  // <style name=…> definitions
   std::string style_preset;           // --style: this preset for every mesh and kind
+  Animation animation;                // <animation>: how the scene moves over its timeline
+  /// The frames rendered (--frames); none: the animation's timeline, or one still frame.
+  bool has_render_frames = false;
+  FrameRange render_frames;
   OutputOptions output;
 };
 

@@ -174,12 +174,30 @@ Setting<T> custom(Spelling at, SettingType type, std::vector<string> choices, st
 
 std::vector<string> edge_kind_words() { return {"silhouette", "border", "crease", "all", "none"}; }
 
+// "A-B" or "A" into a frame range; complains otherwise.
+FrameRange read_frames(const string& text, const Complain& c) {
+  const string v = trim(text);
+  const size_t dash = v.find('-', 1);  // not a leading minus
+  const std::optional<int> a = parse_int(dash == string::npos ? v : v.substr(0, dash));
+  const std::optional<int> b = dash == string::npos ? a : parse_int(v.substr(dash + 1));
+  if (!a || !b || *a < 0 || *b > limits::kMaxFrameNumber)
+    fail(c, "expected frames A-B or a frame A, whole numbers from 0 to " +
+                std::to_string(limits::kMaxFrameNumber) + ", got '" + text + "'");
+  if (*b < *a) fail(c, "the last frame comes before the first: '" + text + "'");
+  return {*a, *b};
+}
+
+string show_frames(const FrameRange& r) {
+  return r.first == r.last ? std::to_string(r.first) : std::to_string(r.first) + "-" + std::to_string(r.last);
+}
+
 // Groups of `inkline render --help`, in order.
 const string kCamera = "Camera (override the scene)";
 const string kLines = "Lines";
 const string kStyle = "Style (docs/styles.md)";
 const string kLinking = "Linking (docs/pipeline.md, \"Overlap correction and linking\")";
 const string kHatching = "Hatching (docs/pipeline.md, \"Hatching\")";
+const string kAnimation = "Animation (docs/scene-format.md, \"<animation>\")";
 
 std::vector<Setting<Scene>> make_scene_settings() {
   using S = Scene;
@@ -363,6 +381,63 @@ std::vector<Setting<Scene>> make_scene_settings() {
                         "displacement of the Bézier control points",
                         [](auto& s) -> auto& { return s.frame.hatch.wiggle_px; }));
 
+  // <animation>: the timeline and the shorthands; --frames picks the frames rendered.
+  {
+    Setting<S> s = row<S>("animation", "frames", "", kAnimation, SettingType::Frames, "",
+                          "the animation's timeline: its keys and shorthands run from the first "
+                          "to the last frame");
+    s.set = [](S& sc, const string& text, const Complain& c) {
+      sc.animation.frames = read_frames(text, c);
+      sc.animation.has_frames = true;
+    };
+    s.show = [](const S& sc) { return sc.animation.has_frames ? show_frames(sc.animation.frames) : string(); };
+    t.push_back(std::move(s));
+  }
+  {
+    Setting<S> s = row<S>("", "", "--frames", kAnimation, SettingType::Frames, "",
+                          "the frames rendered (default: the scene's animation, or one still); "
+                          "without <animation frames>, also the timeline of the shorthands below");
+    s.set = [](S& sc, const string& text, const Complain& c) {
+      sc.render_frames = read_frames(text, c);
+      sc.has_render_frames = true;
+    };
+    s.show = [](const S& sc) { return sc.has_render_frames ? show_frames(sc.render_frames) : string(); };
+    t.push_back(std::move(s));
+  }
+  t.push_back(number<S>({"animation", "fps", "--fps", kAnimation}, Range{0.0, limits::kMaxFps, true, false},
+                        "frames/s", "frames per second of an animated SVG's playback",
+                        [](auto& s) -> auto& { return s.animation.fps; }));
+  t.push_back(choice<S>({"animation", "interpolation", "", kAnimation}, {"linear", "smooth"},
+                        "how keys are joined: linear, or smooth (cubic Hermite with Catmull–Rom "
+                        "tangents; rotations and directions by squad)",
+                        [](auto& s) -> auto& { return s.animation.interpolation; },
+                        [](const string& w) { return w == "linear" ? Interpolation::Linear : Interpolation::Smooth; },
+                        [](Interpolation m) { return m == Interpolation::Linear ? "linear" : "smooth"; }));
+  const Range turn{-36000.0, 36000.0};  // a hundred turns either way
+  t.push_back(number<S>({"animation", "turntable", "--turntable", kAnimation}, turn, "degrees",
+                        "every mesh turns by this over the timeline about the axis through the "
+                        "camera's target along its up; frame k by DEG · (k − first) / N",
+                        [](auto& s) -> auto& { return s.animation.turntable_deg; }));
+  t.push_back(number<S>({"animation", "orbit", "--orbit", kAnimation}, turn, "degrees",
+                        "the camera's eye and up turn about that axis by −DEG · (k − first) / N "
+                        "(the same lines as --turntable DEG; the light stays)",
+                        [](auto& s) -> auto& { return s.animation.orbit_deg; }));
+  t.push_back(number<S>({"animation", "zoom", "--zoom", kAnimation}, Range{0.0, 1000.0, true, false}, "",
+                        "the eye's distance to the target goes from 1 at the first frame to 1 / F "
+                        "at the last, linearly",
+                        [](auto& s) -> auto& { return s.animation.zoom; }));
+  t.push_back(number<S>({"animation", "light-turn", "--light-turn", kAnimation}, turn, "degrees",
+                        "the light turns about the up axis like a turntable",
+                        [](auto& s) -> auto& { return s.animation.light_turn_deg; }));
+  t.push_back(boolean<S>({"output", "animate", "--animate", kAnimation},
+                         "a sequence into one .svg (no ####) is one SVG that plays the frames in "
+                         "turn, looping",
+                         [](auto& s) -> auto& { return s.output.animate; }));
+  t.push_back(boolean<S>({"", "", "--resume", kAnimation},
+                         "frames whose files exist already are not rendered again (files are "
+                         "written whole, so one that exists is complete)",
+                         [](auto& s) -> auto& { return s.output.resume; }));
+
   // <output> name and formats, <file pattern> (the command line's -o replaces them).
   t.push_back(text<S>({"output", "name", "", ""}, SettingType::Path,
                       "base name of the output files, without extension (relative to the "
@@ -432,6 +507,65 @@ std::vector<Setting<StyleChoice>> make_style_choice_settings() {
   t.push_back(text<C>({"", "crease-style", "", ""}, SettingType::Text,
                       "a `<style>` or preset for creases (wins over `style`)",
                       [](auto& c) -> auto& { return c.crease; }));
+  return t;
+}
+
+std::vector<Setting<KeyRecord>> make_key_settings() {
+  using K = KeyRecord;
+  std::vector<Setting<K>> t;
+  auto key_frame = [](const string& element) {
+    Setting<K> s = whole<K>({element, "frame", "", ""}, Range{0.0, double(limits::kMaxFrameNumber)}, "",
+                            "the frame this key holds", [](auto& k) -> auto& { return k.frame; });
+    s.required = true;
+    s.show = [](const K&) { return string(); };
+    return s;
+  };
+  // The channels a key sets: shown as "—" (a key without the attribute leaves the channel).
+  auto channel = [](Setting<K> s) {
+    s.show = [](const K&) { return string(); };
+    return s;
+  };
+  t.push_back(key_frame("camera-key"));
+  t.push_back(channel(vec3<K>({"camera-key", "eye", "", ""}, false, "world units", "the camera's position",
+                              [](auto& k) -> auto& { return k.eye; })));
+  t.push_back(channel(vec3<K>({"camera-key", "target", "", ""}, false, "world units", "the point looked at",
+                              [](auto& k) -> auto& { return k.target; })));
+  t.push_back(channel(vec3<K>({"camera-key", "up", "", ""}, true, "", "the up direction (turns as a rotation)",
+                              [](auto& k) -> auto& { return k.up; })));
+  t.push_back(channel(number<K>({"camera-key", "fov", "", ""}, Range{0.0, 180.0, true, true}, "degrees",
+                                "vertical field of view", [](auto& k) -> auto& { return k.fov; })));
+  t.push_back(key_frame("light-key"));
+  t.push_back(channel(vec3<K>({"light-key", "direction", "", ""}, true, "",
+                              "towards the light (turns as a rotation)", [](auto& k) -> auto& { return k.direction; })));
+  t.push_back(key_frame("mesh-key"));
+  {
+    Setting<K> s = whole<K>({"mesh-key", "mesh", "", ""}, Range{0.0, 65535.0}, "",
+                            "which <mesh>, counted from 0 in the order of the scene file",
+                            [](auto& k) -> auto& { return k.mesh; });
+    s.show = [](const K&) { return string("0"); };
+    t.push_back(std::move(s));
+  }
+  t.push_back(channel(vec3<K>({"mesh-key", "translate", "", ""}, false, "world units",
+                              "the mesh moved by this (after its own transform)",
+                              [](auto& k) -> auto& { return k.translate; })));
+  t.push_back(vec3<K>({"mesh-key", "rotate-axis", "", ""}, true, "",
+                      "the axis of rotate, through the world origin", [](auto& k) -> auto& { return k.rotate_axis; }));
+  t.push_back(channel(number<K>({"mesh-key", "rotate", "", ""}, Range{-36000.0, 36000.0}, "degrees",
+                                "the mesh turned by this about rotate-axis (right-handed)",
+                                [](auto& k) -> auto& { return k.rotate_deg; })));
+  {
+    Setting<K> s = row<K>("mesh-key", "scale", "", "", SettingType::Vec3, "",
+                          "the mesh scaled by this about the world origin: one factor, or three");
+    s.set = [](K& k, const string& text, const Complain& c) {
+      const std::vector<double> v = read_numbers(text, 0, c);
+      if (v.size() != 1 && v.size() != 3) fail(c, "expected 1 or 3 numbers, got '" + text + "'");
+      const glm::dvec3 f = v.size() == 1 ? glm::dvec3(v[0]) : glm::dvec3(v[0], v[1], v[2]);
+      if (!(f.x > 0.0 && f.y > 0.0 && f.z > 0.0)) fail(c, "scale factors must be positive, got '" + text + "'");
+      k.scale = f;
+    };
+    s.show = [](const K&) { return string(); };
+    t.push_back(std::move(s));
+  }
   return t;
 }
 
@@ -532,9 +666,7 @@ void add_rows(std::vector<SettingRow>& rows, const std::vector<Setting<T>>& tabl
     r.attribute = "`" + s.attribute + "`";
     r.type = type_text(s.type, s.range, s.choices);
     const std::string d = s.show ? s.show(defaults) : "";
-    r.default_text = s.required && (s.element == "mesh" || s.element == "file" || d.empty())
-                         ? "*required*"
-                         : d.empty() ? "—" : "`" + d + "`";
+    r.default_text = s.required && d.empty() ? "*required*" : d.empty() ? "—" : "`" + d + "`";
     r.meaning = s.help + (s.unit.empty() ? "" : " [" + s.unit + "]");
     if (s.required && r.default_text != "*required*")
       r.meaning += "; required when the element is given";
@@ -589,6 +721,7 @@ std::string type_text(SettingType type, const Range& range, const std::vector<st
     case SettingType::Choice: return join(ticked(), ", ", " or ");
     case SettingType::List: return "list of " + join(ticked(), ", ", ", ");
     case SettingType::Color: return "`R,G,B` or `R,G,B,A`";
+    case SettingType::Frames: return "`A-B` or `A`";
     case SettingType::Text: return "name";
     case SettingType::Path: return "path";
   }
@@ -605,6 +738,7 @@ std::string value_placeholder(SettingType type, const std::string& unit) {
     case SettingType::List: return "LIST";
     case SettingType::Whole: return "N";
     case SettingType::Color: return "R,G,B";
+    case SettingType::Frames: return "A-B";
     case SettingType::Text: return "NAME";
     case SettingType::Path: return "FILE";
     case SettingType::Number: return unit == "degrees" ? "DEG" : unit == "px" ? "PX" : "X";
@@ -630,8 +764,13 @@ const std::vector<Setting<Style>>& style_settings() {
 }
 
 const std::vector<std::string>& help_groups() {
-  static const std::vector<std::string> groups = {kCamera, kLines, kStyle, kLinking, kHatching};
+  static const std::vector<std::string> groups = {kCamera, kLines, kStyle, kLinking, kHatching, kAnimation};
   return groups;
+}
+
+const std::vector<Setting<KeyRecord>>& key_settings() {
+  static const std::vector<Setting<KeyRecord>> table = make_key_settings();
+  return table;
 }
 
 const Setting<Scene>* find_flag(const std::string& flag) {
@@ -649,7 +788,8 @@ std::string markdown_table(const std::vector<SettingRow>& rows) {
 
 const std::vector<std::string>& documented_elements() {
   static const std::vector<std::string> elements = {"inkline", "mesh", "camera", "light", "lines",
-                                                    "link", "output", "file", "hatch", "style",
+                                                    "link", "output", "file", "hatch", "animation",
+                                                    "camera-key", "light-key", "mesh-key", "style",
                                                     "style-choice"};
   return elements;
 }
@@ -660,6 +800,8 @@ std::vector<SettingRow> element_rows(const std::string& element) {
     add_rows(rows, mesh_settings(), "mesh");
   } else if (element == "style") {
     add_rows(rows, style_settings(), "style");
+  } else if (element == "camera-key" || element == "light-key" || element == "mesh-key") {
+    add_rows(rows, key_settings(), element);
   } else if (element == "style-choice") {
     add_rows(rows, style_choice_settings(), "", true);
   } else {

@@ -30,6 +30,7 @@ enum class SettingType {
   Choice,     // one of `choices`
   List,       // a comma-separated list of `choices` ("silhouette,crease", "svg,pdf")
   Color,      // "R,G,B" or "R,G,B,A", each from 0 to 1
+  Frames,     // "A-B" (frames A to B, inclusive) or "A", whole numbers from 0 to limits::kMaxFrameNumber
   Text,       // any text that is not blank: a name
   Path,       // a file (relative paths: see the setting's help)
 };
@@ -92,6 +93,21 @@ const std::vector<Setting<StyleChoice>>& style_choice_settings();
 /// The attributes of <style> that set a Style, each applied to all three kinds (name and
 /// preset are read apart: they choose the style rather than set it).
 const std::vector<Setting<Style>>& style_settings();
+
+/// A keyframe element inside <animation> (<camera-key>, <light-key>, <mesh-key>) as read:
+/// its frame and the values of the channels it names. Which channels it sets is which
+/// attributes it has; the reader makes the keys (options/animation.h).
+struct KeyRecord {
+  int frame = 0;
+  glm::dvec3 eye{0.0}, target{0.0}, up{0.0, 0.0, 1.0};
+  double fov = 35.0;
+  glm::dvec3 direction{0.0, 0.0, 1.0};
+  int mesh = 0;
+  glm::dvec3 translate{0.0}, rotate_axis{0.0, 0.0, 1.0};
+  double rotate_deg = 0.0;
+  glm::dvec3 scale{1.0};
+};
+const std::vector<Setting<KeyRecord>>& key_settings();
 
 /// The sections of `inkline render --help`, in order (Setting::group).
 const std::vector<std::string>& help_groups();

@@ -50,6 +50,7 @@ TEST(scene_renderers, take_another_id_rasterizer) {
       img.ids.assign(size_t(cam.width) * size_t(cam.height), IdImage::kBackground);
       return img;
     }
+    void move_to(const MeshGeometry&) override {}
   };
   const MeshGeometry g = test::geometry_of({{make_cube(1.0)}});
   auto blank = std::make_unique<Blank>();

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <set>
 
 #include "support/settings_values.h"
@@ -15,6 +16,12 @@ using test::other_value;
 using test::try_set;
 
 namespace {
+
+std::string exact(double v) {  // every digit: format_number rounds to 6
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
 
 template <class T>
 void check_table(const std::vector<Setting<T>>& table) {
@@ -43,13 +50,13 @@ void check_table(const std::vector<Setting<T>>& table) {
     // Ranges hold at their ends; NaN is never a number.
     if (s.type == SettingType::Number && std::isfinite(s.range.lo)) {
       T a;
-      EXPECT_EQ(try_set(s, a, format_number(s.range.lo)).empty(), !s.range.lo_open);
-      EXPECT_NE(try_set(s, a, format_number(s.range.lo - 1.0)), "");
+      EXPECT_EQ(try_set(s, a, exact(s.range.lo)).empty(), !s.range.lo_open);
+      EXPECT_NE(try_set(s, a, exact(s.range.lo - 1.0)), "");
     }
     if (s.type == SettingType::Number && std::isfinite(s.range.hi)) {
       T a;
-      EXPECT_EQ(try_set(s, a, format_number(s.range.hi)).empty(), !s.range.hi_open);
-      EXPECT_NE(try_set(s, a, format_number(s.range.hi + 1.0)), "");
+      EXPECT_EQ(try_set(s, a, exact(s.range.hi)).empty(), !s.range.hi_open);
+      EXPECT_NE(try_set(s, a, exact(s.range.hi + 1.0)), "");
     }
     if (s.type == SettingType::Number || s.type == SettingType::Whole) {
       T a;

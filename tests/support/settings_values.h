@@ -45,6 +45,7 @@ std::string other_value(const Setting<T>& s) {
     case SettingType::Choice: return s.choices.back() == d ? s.choices.front() : s.choices.back();
     case SettingType::List: return s.choices.front();
     case SettingType::Color: return "0.5,0.25,0,1";
+    case SettingType::Frames: return "3-7";
     case SettingType::Text: return "some-name";
     case SettingType::Path: return "out/some-name.svg";
   }

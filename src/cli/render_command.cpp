@@ -1,0 +1,215 @@
+#include "cli/render_command.h"
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "cli/progress.h"
+#include "core/errors.h"
+#include "core/temp_file.h"
+#include "export/sequence_file.h"
+#include "export/write_frame.h"
+#include "pipeline/prepare_scene.h"
+#include "pipeline/render_frame.h"
+#include "pipeline/sequence.h"
+#include "raster/scene_renderers.h"
+#include "scene/load_scene.h"
+#include "scene/resolve_styles.h"
+
+namespace fs = std::filesystem;
+
+namespace inkline {
+namespace {
+
+bool has_frame_number(const std::string& pattern) { return pattern.find('#') != std::string::npos; }
+
+// Where a sequence's frames go: a file per frame (patterns with #, and every pattern when
+// one frame is rendered), and files that hold the whole sequence (a PDF of pages, an
+// animated SVG).
+struct Routes {
+  std::vector<std::string> per_frame;
+  std::vector<std::string> whole;
+};
+
+Routes route(const Scene& scene, int frames) {
+  Routes r;
+  for (const std::string& p : scene.output.patterns()) {
+    if (has_frame_number(p) || frames == 1) {
+      r.per_frame.push_back(p);
+      continue;
+    }
+    const std::string many = std::to_string(frames) + " frames into one ";
+    switch (format_of(p)) {
+      case FileFormat::Pdf: r.whole.push_back(p); break;
+      case FileFormat::Svg:
+        if (!scene.output.animate)
+          throw InputError(p, many + ".svg: add #### to the name (a file per frame) or --animate (one SVG that plays them)");
+        r.whole.push_back(p);
+        break;
+      case FileFormat::Png: throw InputError(p, many + ".png: add #### to the name (a file per frame)");
+    }
+  }
+  return r;
+}
+
+// The frame's stats as --stats writes them: the stages', then export and the frame's total.
+FrameStats frame_stats(const FrameResult& r, double export_ms, double total_ms) {
+  FrameStats s = r.stats;
+  s.add_ms("export", export_ms);
+  s.add_ms("total", total_ms);
+  return s;
+}
+
+int render_still(const RenderArgs& args, const Scene& scene, const PreparedScene& prepared,
+                 const FrameOptions& opt, const Timer& total) {
+  // OpenGL context, mesh uploads, shader compilation: once per scene, not per frame, and
+  // only for what the scene draws with.
+  Timer gl_setup;
+  SceneRenderers renderers(prepared.geometry, opt);
+  const double gl_setup_ms = gl_setup.ms();
+  FrameResult result = render_frame(prepared.geometry, prepared.camera, opt, renderers, 1);
+
+  Timer t;
+  std::vector<std::string> written;
+  for (const auto& pattern : scene.output.patterns()) {
+    const std::string path = expand_pattern(pattern, result.frame.number);
+    write_frame(result.frame, path);
+    written.push_back(path);
+  }
+  const double export_ms = t.ms();
+
+  FrameStats stats;
+  stats.frame = result.stats.frame;
+  stats.add_ms("load", prepared.load_ms);
+  stats.add_ms("gl_setup", gl_setup_ms);
+  stats.add_ms(result.stats.ms);
+  stats.add_ms("export", export_ms);
+  stats.add_ms("total", total.ms());
+  stats.counts = result.stats.counts;
+  stats.add_count("faces_dropped.degenerate", double(prepared.degenerate_faces));
+  stats.add_count("faces_dropped.non_manifold", double(prepared.non_manifold_faces));
+  if (!args.stats_path.empty()) {
+    write_text_file(args.stats_path, stats_json({stats}));
+    written.push_back(args.stats_path);
+  }
+  if (!args.quiet)
+    for (const auto& p : written) std::cout << p << '\n';
+  return 0;
+}
+
+int render_sequence(const RenderArgs& args, const Scene& scene, const PreparedScene& prepared,
+                    const FrameOptions& opt, const Timer& total) {
+  const SequencePlan plan = plan_sequence(scene);
+  const int count = plan.frames.count();
+  const Routes routes = route(scene, count);
+  const bool progress_shown = !args.quiet && stderr_is_terminal();
+  auto announce = [&](const std::string& path) {
+    if (!args.quiet && !progress_shown) std::cout << path << '\n';
+  };
+
+  // --resume: a frame is done when every file it goes to exists (written whole, so complete);
+  // a file holding the whole sequence is never half there, so it needs every frame.
+  const bool resume = scene.output.resume && routes.whole.empty();
+  auto done_already = [&](int k) {
+    if (!resume) return false;
+    for (const std::string& p : routes.per_frame)
+      if (!fs::exists(expand_pattern(p, k))) return false;
+    return true;
+  };
+  if (scene.output.resume) {  // temporaries of a run that was killed are never complete
+    std::vector<std::string> targets = routes.whole;
+    for (int k = plan.frames.first; k <= plan.frames.last; ++k)
+      for (const std::string& p : routes.per_frame) targets.push_back(expand_pattern(p, k));
+    remove_stale_temporaries(targets);
+  }
+
+  Timer gl_setup;
+  SceneRenderers renderers(prepared.geometry, opt);
+  SequenceStats seq;
+  seq.load_ms = prepared.load_ms;
+  seq.gl_setup_ms = gl_setup.ms();
+  Sequence sequence(scene, prepared, opt, plan);
+  std::vector<std::unique_ptr<SequenceFile>> whole;
+  for (const std::string& p : routes.whole)
+    whole.push_back(std::make_unique<SequenceFile>(p, count, scene.animation.fps));
+
+  std::vector<FrameStats> stats;
+  std::vector<std::string> written;
+  Progress progress(count, progress_shown);
+  Timer frames_timer;
+  for (int k = plan.frames.first; k <= plan.frames.last; ++k) {
+    if (done_already(k)) {
+      progress.frame_done();
+      continue;
+    }
+    Timer frame_timer;
+    FrameResult r;
+    try {
+      r = sequence.render(k, renderers);
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      if (what.find("frame " + std::to_string(k) + ":") != std::string::npos) throw;
+      throw InputError("frame " + std::to_string(k) + ": " + what);
+    }
+    Timer write_timer;
+    for (const std::string& p : routes.per_frame) {
+      const std::string path = expand_pattern(p, k);
+      write_frame(r.frame, path);
+      written.push_back(path);
+      announce(path);
+    }
+    for (auto& w : whole) w->add(r.frame);
+    const double export_ms = write_timer.ms();
+    seq.writing_ms += export_ms;
+    ++seq.frames;
+    stats.push_back(frame_stats(r, export_ms, frame_timer.ms()));
+    progress.frame_done();
+  }
+  for (auto& w : whole) {
+    Timer t;
+    w->finish();
+    seq.writing_ms += t.ms();
+    written.push_back(w->path());
+    announce(w->path());
+  }
+  seq.frames_ms = frames_timer.ms();
+  seq.total_ms = total.ms();
+  if (!args.stats_path.empty()) {
+    write_text_file(args.stats_path, stats_json(stats, &seq));
+    written.push_back(args.stats_path);
+    announce(args.stats_path);
+  }
+  if (progress_shown && !written.empty()) {  // the bar stood in for the list: sum it up
+    std::cout << written.front();
+    if (written.size() > 1) std::cout << " … " << written.back() << " (" << written.size() << " files)";
+    std::cout << '\n';
+  }
+  return 0;
+}
+
+}  // namespace
+
+Scene make_scene(const RenderArgs& args) {
+  Scene scene;
+  if (is_scene_file(args.input)) {
+    scene = load_scene(args.input);
+  } else {
+    scene.source = args.input;
+    scene.meshes.push_back(fitted_mesh(args.input));
+  }
+  apply_settings(args, scene);
+  for (const auto& p : scene.output.patterns()) format_of(p);  // bad extensions fail early
+  if (is_sequence(scene)) route(scene, plan_sequence(scene).frames.count());  // and bad routes
+  return scene;
+}
+
+int render_command(const RenderArgs& args) {
+  Timer total;
+  const Scene scene = make_scene(args);
+  const PreparedScene prepared = prepare_scene(scene);
+  const FrameOptions opt = frame_options(scene);
+  if (is_sequence(scene)) return render_sequence(args, scene, prepared, opt, total);
+  return render_still(args, scene, prepared, opt, total);
+}
+
+}  // namespace inkline

@@ -1,0 +1,95 @@
+#include "pipeline/sequence.h"
+
+#include <glm/glm.hpp>
+
+#include "core/errors.h"
+#include "core/timer.h"
+#include "core/tolerances.h"
+#include "stylize/style_frame.h"
+
+namespace inkline {
+
+bool is_sequence(const Scene& scene) {
+  return scene.animation.has_frames || scene.has_render_frames || scene.animation.moves();
+}
+
+SequencePlan plan_sequence(const Scene& scene) {
+  const Animation& a = scene.animation;
+  SequencePlan plan;
+  if (a.has_frames) plan.timeline = a.frames;
+  else if (scene.has_render_frames) plan.timeline = scene.render_frames;
+  else
+    throw InputError(scene.source, "the scene moves but has no frames: give --frames A-B or "
+                                   "<animation frames=\"A-B\">");
+  plan.frames = scene.has_render_frames ? scene.render_frames : plan.timeline;
+  if (plan.frames.first < plan.timeline.first || plan.frames.last > plan.timeline.last)
+    throw InputError(scene.source, "option '--frames': frames " + std::to_string(plan.frames.first) + "-" +
+                                       std::to_string(plan.frames.last) + " reach outside the animation's frames " +
+                                       std::to_string(plan.timeline.first) + "-" + std::to_string(plan.timeline.last));
+  return plan;
+}
+
+Sequence::Sequence(const Scene& scene, const PreparedScene& prepared, const FrameOptions& opt,
+                   const SequencePlan& plan)
+    : scene_(scene), rest_(prepared.geometry), opt_(opt), plan_(plan) {
+  spheres_ = animate::mesh_spheres(rest_, scene.meshes.size());
+  const animate::Sphere rest = animate::moved_bounds(spheres_, {});
+  if (scene.camera_given) {
+    camera_ = scene.camera;
+    axis_ = {camera_.target, camera_.up};
+  } else {
+    // The shorthands turn about the scene's centre at rest; the camera holds every frame.
+    axis_ = {rest.centre, {0.0, 0.0, 1.0}};
+    camera_ = frame_sphere(scene.camera, rest.centre, rest.radius);
+    std::vector<animate::Sphere> all;
+    for (int k = plan_.timeline.first; k <= plan_.timeline.last; ++k)
+      all.push_back(animate::moved_bounds(spheres_, pose(k).motion));
+    const animate::Sphere bounds = animate::enclosing(all);
+    camera_ = frame_sphere(scene.camera, bounds.centre, bounds.radius);
+    camera_.near_plane = scene.camera.near_plane;
+    camera_.far_plane = scene.camera.far_plane;
+  }
+  if (opt_.style.enabled) {  // the distance cue's reference: the timeline's first frame
+    const animate::FramePose first = pose(plan_.timeline.first);
+    const MeshGeometry g = first.meshes_move ? animate::pose_geometry(rest_, first.motion) : rest_;
+    state_.first_cues = style_frame(g, camera_of(first, plan_.timeline.first));
+  }
+}
+
+animate::FramePose Sequence::pose(int frame) const {
+  return animate::pose_at(scene_.animation, plan_.timeline, camera_, axis_, opt_.light_dir,
+                          scene_.meshes.size(), frame);
+}
+
+Camera Sequence::camera_of(const animate::FramePose& p, int frame) const {
+  const Camera& cam = p.camera;
+  const std::string at = "frame " + std::to_string(frame) + ": ";
+  if (glm::length(cam.eye - cam.target) == 0.0) throw InputError(scene_.source, at + "the camera's eye is at its target");
+  if (glm::length(glm::cross(glm::normalize(cam.target - cam.eye), glm::normalize(cam.up))) < tol::kMinUpViewSine)
+    throw InputError(scene_.source, at + "the camera's up is parallel to its view direction");
+  if (!(cam.fovy_deg > 0.0 && cam.fovy_deg < 180.0))
+    throw InputError(scene_.source, at + "the camera's field of view leaves (0, 180) degrees");
+  const animate::Sphere s = animate::moved_bounds(spheres_, p.motion);
+  return with_depth_range(cam, s.centre, s.radius);
+}
+
+Camera Sequence::camera_at(int frame) const { return camera_of(pose(frame), frame); }
+
+FrameResult Sequence::render(int frame, SceneRenderers& renderers) {
+  Timer t;
+  const animate::FramePose p = pose(frame);
+  const Camera cam = camera_of(p, frame);
+  MeshGeometry moved;
+  if (p.meshes_move) moved = animate::pose_geometry(rest_, p.motion);
+  const MeshGeometry& g = p.meshes_move ? moved : rest_;
+  if (p.meshes_move || renderers_moved_) renderers.move_to(g);
+  renderers_moved_ = p.meshes_move;
+  FrameOptions opt = opt_;
+  opt.light_dir = p.light_dir;
+  const double pose_ms = t.ms();
+  FrameResult r = render_frame(g, cam, opt, renderers, frame, state_);
+  r.stats.ms.insert(r.stats.ms.begin(), {"pose", pose_ms});
+  return r;
+}
+
+}  // namespace inkline
