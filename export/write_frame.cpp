@@ -39,8 +39,12 @@ std::string expand_pattern(const std::string& pattern, int frame_number) {
   return out;
 }
 
+std::string frame_file_bytes(const Frame& frame, const std::string& path) {
+  return encode_frame(frame, format_of(path), path);
+}
+
 void write_frame(const Frame& frame, const std::string& path) {
-  write_text_file(path, encode_frame(frame, format_of(path), path));
+  write_text_file(path, frame_file_bytes(frame, path));
 }
 
 }  // namespace inkline

@@ -18,6 +18,10 @@ FileFormat format_of(const std::string& path);
 /// ("t-####.svg", 7 -> "t-0007.svg").
 std::string expand_pattern(const std::string& pattern, int frame_number);
 
+/// The bytes write_frame writes to path: the frame in the format of path's extension. For
+/// writing several files together (core/temp_file.h, OutputFiles).
+std::string frame_file_bytes(const Frame& frame, const std::string& path);
+
 /// Writes the frame in the format of path's extension. Creates missing parent folders.
 /// Throws InputError when the folder cannot be made or written, InternalError when Cairo
 /// fails otherwise.

@@ -51,23 +51,35 @@ for scene in samples/*.xml; do
   done
 done
 
-render() {  # render BIN DIR SCENE STYLE HATCH
+render() {  # render BIN DIR SCENE STYLE HATCH [ARGS...]
   local bin="$1" dir="$2" scene="$3" style="$4" hatch="$5"
+  shift 5
   local name
   name="$(basename "$scene" .xml)-$style-$hatch"
-  local args=("$scene" -q -o "$dir/$name.svg" -o "$dir/$name.pdf" -o "$dir/$name.png")
+  local args=("$scene" -q -o "$dir/$name.svg" -o "$dir/$name.pdf" -o "$dir/$name.png" "$@")
   [[ "$style" != plain ]] && args+=(--style "$style")
   [[ "$hatch" == hatch ]] && args+=(--hatch)
   "$bin" render "${args[@]}" || { echo "same-output: $bin failed on $name" >&2; return 1; }
 }
 
+# A scene the base program cannot read (written for a later feature) is left out; an
+# animated scene is compared on its first frame.
 echo "same-output: rendering ${#cases[@]} cases with $base_rev and with $new_bin"
+skipped=0
 for c in "${cases[@]}"; do
   # shellcheck disable=SC2086
-  render "$base_bin" "$out/base" $c
-  # shellcheck disable=SC2086
-  render "$new_bin" "$out/new" $c
+  set -- $c
+  extra=()
+  grep -q "<animation" "$1" && extra=(--frames "$(sed -n 's/.*<animation[^>]*frames="\([0-9]*\).*/\1/p' "$1")")
+  if ! "$base_bin" render "$1" -q -o "$out/probe.svg" "${extra[@]}" >/dev/null 2>&1; then
+    skipped=$((skipped + 1))
+    continue
+  fi
+  render "$base_bin" "$out/base" "$@" "${extra[@]}"
+  render "$new_bin" "$out/new" "$@" "${extra[@]}"
 done
+rm -f "$out/probe.svg"
+[[ $skipped -gt 0 ]] && echo "same-output: $skipped cases left out (the base program cannot read their scenes)"
 
 differ=0
 files=0

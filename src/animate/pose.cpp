@@ -44,22 +44,30 @@ FramePose pose_at(const Animation& a, const FrameRange& timeline, const Camera& 
 
   const glm::dvec3 centre = turn_axis.point, axis = glm::normalize(turn_axis.dir);
   const double f = turn_fraction(timeline, frame);
-  if (a.turntable_deg != 0.0) {
-    const glm::dmat4 turn = rotation_about(centre, axis, a.turntable_deg * f);
-    for (glm::dmat4& m : p.motion) m = turn * m;
-  }
-  if (a.orbit_deg != 0.0) {
-    const glm::dmat4 turn = rotation_about(centre, axis, -a.orbit_deg * f);
+  // The camera turned by −deg about the axis.
+  auto orbit = [&](double deg) {
+    const glm::dmat4 turn = rotation_about(centre, axis, -deg * f);
     cam.eye = glm::dvec3(turn * glm::dvec4(cam.eye, 1.0));
     cam.target = glm::dvec3(turn * glm::dvec4(cam.target, 1.0));
     cam.up = glm::dvec3(turn * glm::dvec4(cam.up, 0.0));
+  };
+  double light_turn = a.light_turn_deg;
+  if (a.turntable_deg != 0.0 && a.meshes.empty()) {
+    // The whole scene turns under a light fixed in the world: the same picture as the camera
+    // and the light turning the other way about the axis, drawn without moving a mesh.
+    orbit(a.turntable_deg);
+    light_turn -= a.turntable_deg;
+  } else if (a.turntable_deg != 0.0) {
+    const glm::dmat4 turn = rotation_about(centre, axis, a.turntable_deg * f);
+    for (glm::dmat4& m : p.motion) m = turn * m;
   }
+  if (a.orbit_deg != 0.0) orbit(a.orbit_deg);
   if (a.zoom != 1.0 && timeline.last > timeline.first) {
     const double s = 1.0 + (1.0 / a.zoom - 1.0) * double(frame - timeline.first) / (timeline.last - timeline.first);
     cam.eye = cam.target + (cam.eye - cam.target) * s;
   }
-  if (a.light_turn_deg != 0.0)
-    p.light_dir = glm::dvec3(rotation_about(glm::dvec3(0.0), axis, a.light_turn_deg * f) * glm::dvec4(p.light_dir, 0.0));
+  if (light_turn != 0.0)
+    p.light_dir = glm::dvec3(rotation_about(glm::dvec3(0.0), axis, light_turn * f) * glm::dvec4(p.light_dir, 0.0));
 
   for (const glm::dmat4& m : p.motion) p.meshes_move = p.meshes_move || m != glm::dmat4(1.0);
   return p;

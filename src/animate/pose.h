@@ -28,8 +28,10 @@ struct FramePose {
 
 /// The pose at `frame` of the timeline: the camera channels of the keys over `camera` (the
 /// scene's), the light's over `light_dir`, each mesh's motion from its keys; then turntable
-/// (meshes), orbit and zoom (camera) and light turn about `axis`. mesh_count: how many meshes
-/// the scene has.
+/// (meshes), orbit and zoom (camera) and light turn about `axis`. A turntable of a scene
+/// without mesh keys is posed as what it looks like: the camera and the light turned the
+/// other way about the axis, no mesh moved (the same picture, and --orbit D then draws
+/// exactly --turntable D's lines). mesh_count: how many meshes the scene has.
 FramePose pose_at(const Animation& a, const FrameRange& timeline, const Camera& camera,
                   const TurnAxis& axis, glm::dvec3 light_dir, size_t mesh_count, int frame);
 

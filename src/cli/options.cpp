@@ -110,8 +110,7 @@ Each option overrides the scene file's setting of the same name (inkline setting
     out += "\n" + g + ":\n";
     for (const Setting<Scene>& s : scene_settings())
       if (!s.flag.empty() && s.group == g) out += help_line(s);
-  }
-  out += "\nOutput:\n";
+  }  // the last group, Output, goes on with the command line's own:
   out += wrap("  -o PATTERN",
               "output file; the format from the extension (.svg .pdf .png); #### is the "
               "zero-padded frame number; repeatable (default: the scene's outputs, or "

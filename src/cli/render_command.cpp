@@ -69,12 +69,12 @@ int render_still(const RenderArgs& args, const Scene& scene, const PreparedScene
   const double gl_setup_ms = gl_setup.ms();
   FrameResult result = render_frame(prepared.geometry, prepared.camera, opt, renderers, 1);
 
+  // Every file of the frame, and the stats, appear together or not at all.
   Timer t;
-  std::vector<std::string> written;
+  OutputFiles files;
   for (const auto& pattern : scene.output.patterns()) {
     const std::string path = expand_pattern(pattern, result.frame.number);
-    write_frame(result.frame, path);
-    written.push_back(path);
+    files.add(path, frame_file_bytes(result.frame, path));
   }
   const double export_ms = t.ms();
 
@@ -88,10 +88,8 @@ int render_still(const RenderArgs& args, const Scene& scene, const PreparedScene
   stats.counts = result.stats.counts;
   stats.add_count("faces_dropped.degenerate", double(prepared.degenerate_faces));
   stats.add_count("faces_dropped.non_manifold", double(prepared.non_manifold_faces));
-  if (!args.stats_path.empty()) {
-    write_text_file(args.stats_path, stats_json({stats}));
-    written.push_back(args.stats_path);
-  }
+  if (!args.stats_path.empty()) files.add(args.stats_path, stats_json({stats}));
+  const std::vector<std::string> written = files.commit();
   if (!args.quiet)
     for (const auto& p : written) std::cout << p << '\n';
   return 0;
@@ -116,12 +114,6 @@ int render_sequence(const RenderArgs& args, const Scene& scene, const PreparedSc
       if (!fs::exists(expand_pattern(p, k))) return false;
     return true;
   };
-  if (scene.output.resume) {  // temporaries of a run that was killed are never complete
-    std::vector<std::string> targets = routes.whole;
-    for (int k = plan.frames.first; k <= plan.frames.last; ++k)
-      for (const std::string& p : routes.per_frame) targets.push_back(expand_pattern(p, k));
-    remove_stale_temporaries(targets);
-  }
 
   Timer gl_setup;
   SceneRenderers renderers(prepared.geometry, opt);
@@ -151,10 +143,13 @@ int render_sequence(const RenderArgs& args, const Scene& scene, const PreparedSc
       if (what.find("frame " + std::to_string(k) + ":") != std::string::npos) throw;
       throw InputError("frame " + std::to_string(k) + ": " + what);
     }
-    Timer write_timer;
+    Timer write_timer;  // the frame's files appear together or not at all
+    OutputFiles files;
     for (const std::string& p : routes.per_frame) {
       const std::string path = expand_pattern(p, k);
-      write_frame(r.frame, path);
+      files.add(path, frame_file_bytes(r.frame, path));
+    }
+    for (const std::string& path : files.commit()) {
       written.push_back(path);
       announce(path);
     }
@@ -187,6 +182,31 @@ int render_sequence(const RenderArgs& args, const Scene& scene, const PreparedSc
   return 0;
 }
 
+// The files a run may write, for removing the temporaries a killed run left beside them.
+std::vector<std::string> targets_of(const Scene& scene, const RenderArgs& args) {
+  std::vector<std::string> out;
+  const bool sequence = is_sequence(scene);
+  const FrameRange frames = sequence ? plan_sequence(scene).frames : FrameRange{1, 1};
+  for (const std::string& p : scene.output.patterns()) {
+    if (!has_frame_number(p)) out.push_back(p);
+    else
+      for (int k = frames.first; k <= frames.last; ++k) out.push_back(expand_pattern(p, k));
+  }
+  if (!args.stats_path.empty()) out.push_back(args.stats_path);
+  return out;
+}
+
+// A scene file writes only below the current folder, unless --allow-outside; -o anywhere.
+void check_scene_outputs(const Scene& scene, const RenderArgs& args) {
+  if (!args.outputs.empty() || scene.output.allow_outside) return;
+  for (const std::string& p : scene.output.patterns()) {
+    const fs::path n = fs::path(p).lexically_normal();
+    if (n.is_absolute() || n.empty() || *n.begin() == "..")
+      throw InputError(scene.source, "output '" + p + "' lies outside the current folder: a scene file "
+                                     "writes only below it (--allow-outside lets it; -o writes anywhere)");
+  }
+}
+
 }  // namespace
 
 Scene make_scene(const RenderArgs& args) {
@@ -206,6 +226,8 @@ Scene make_scene(const RenderArgs& args) {
 int render_command(const RenderArgs& args) {
   Timer total;
   const Scene scene = make_scene(args);
+  check_scene_outputs(scene, args);
+  remove_stale_temporaries(targets_of(scene, args));
   const PreparedScene prepared = prepare_scene(scene);
   const FrameOptions opt = frame_options(scene);
   if (is_sequence(scene)) return render_sequence(args, scene, prepared, opt, total);

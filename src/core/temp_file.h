@@ -1,12 +1,20 @@
 #pragma once
-// Writing a file so that it appears whole or not at all: write to a temporary name in the
-// target folder, then rename over the target. Nothing the user had is replaced by a
-// half-written file.
+// Writing files so that they appear whole or not at all: each is written to a temporary
+// file beside its target and renamed over the target when complete; a set of files is
+// renamed together once every one of them is written (OutputFiles). Nothing the user had is
+// replaced by a half-written file, a failed run leaves no temporary behind (also when
+// interrupted by SIGINT or SIGTERM), and a temporary a killed run left is removed by the next
+// run that writes the same target.
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace inkline {
 
+/// A temporary file beside target, created new and empty (never an existing file or a
+/// symbolic link planted at its name), named "TARGET.tmp-PID-RANDOM" so that its name says
+/// whose it is. An existing target that is not a regular file (a folder, FIFO or device) is
+/// an InputError: it is never replaced.
 class TempFile {
  public:
   explicit TempFile(std::string target);
@@ -15,20 +23,45 @@ class TempFile {
   TempFile& operator=(const TempFile&) = delete;
 
   const std::string& path() const { return path_; }  // where to write
+  const std::string& target() const { return target_; }
   /// Renames the temporary file onto the target; throws InputError when it cannot.
   void commit();
 
  private:
   std::string target_, path_;
+  int slot_ = -1;  // in the registry the signal handler cleans up
   bool committed_ = false;
 };
 
-/// Creates the parent folders of path; throws InputError naming path when it cannot.
-void make_parent_folders(const std::string& path);
+/// Files written together: add() writes each to its temporary file (creating the missing
+/// parent folders), commit() renames them all onto their targets once every one is written.
+/// Destroyed without commit(), or when an add() fails, nothing is renamed, every temporary
+/// is removed, and the folders add() created are removed again when they are left empty.
+class OutputFiles {
+ public:
+  OutputFiles() = default;
+  ~OutputFiles();
+  OutputFiles(const OutputFiles&) = delete;
+  OutputFiles& operator=(const OutputFiles&) = delete;
 
-/// Removes the temporary files TempFile left behind for these targets in other processes (a
-/// run killed before it could commit or clean up): "TARGET.tmp-PID" for any PID but ours.
-/// Each folder is listed once.
+  /// Writes bytes to a temporary file for path. Throws InputError naming path when the
+  /// folder cannot be made or the file cannot be written.
+  void add(const std::string& path, const std::string& bytes);
+  /// Renames every file onto its target, in the order added; returns the targets.
+  std::vector<std::string> commit();
+
+ private:
+  std::vector<std::unique_ptr<TempFile>> files_;
+  std::vector<std::string> created_folders_;  // by add(), deepest last
+};
+
+/// Creates the parent folders of path; throws InputError naming path when it cannot. Returns
+/// the folders it created, outermost first.
+std::vector<std::string> make_parent_folders(const std::string& path);
+
+/// Removes the temporary files that TempFile left behind for these targets in processes that
+/// are no longer running (a run killed before it could clean up): "TARGET.tmp-PID-…" whose PID
+/// is gone. A live run's temporaries are never touched. Each folder is listed once.
 void remove_stale_temporaries(const std::vector<std::string>& targets);
 
 /// Writes text (or any bytes) to path through a TempFile (parent folders created).

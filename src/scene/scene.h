@@ -46,6 +46,8 @@ struct OutputOptions {
   bool animate = false;
   /// Frames whose files exist already are not rendered again (--resume).
   bool resume = false;
+  /// A scene file's outputs may lie outside the current folder (--allow-outside).
+  bool allow_outside = false;
   /// name.FORMAT for each format (when there is a name), then files.
   std::vector<std::string> patterns() const {
     std::vector<std::string> out;

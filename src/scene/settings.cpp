@@ -198,6 +198,7 @@ const string kStyle = "Style (docs/styles.md)";
 const string kLinking = "Linking (docs/pipeline.md, \"Overlap correction and linking\")";
 const string kHatching = "Hatching (docs/pipeline.md, \"Hatching\")";
 const string kAnimation = "Animation (docs/scene-format.md, \"<animation>\")";
+const string kOutput = "Output";
 
 std::vector<Setting<Scene>> make_scene_settings() {
   using S = Scene;
@@ -439,6 +440,10 @@ std::vector<Setting<Scene>> make_scene_settings() {
                          [](auto& s) -> auto& { return s.output.resume; }));
 
   // <output> name and formats, <file pattern> (the command line's -o replaces them).
+  t.push_back(boolean<S>({"", "", "--allow-outside", kOutput},
+                         "let the scene file's outputs lie outside the current folder (-o may "
+                         "name any path)",
+                         [](auto& s) -> auto& { return s.output.allow_outside; }));
   t.push_back(text<S>({"output", "name", "", ""}, SettingType::Path,
                       "base name of the output files, without extension (relative to the "
                       "current directory)",
@@ -764,7 +769,7 @@ const std::vector<Setting<Style>>& style_settings() {
 }
 
 const std::vector<std::string>& help_groups() {
-  static const std::vector<std::string> groups = {kCamera, kLines, kStyle, kLinking, kHatching, kAnimation};
+  static const std::vector<std::string> groups = {kCamera, kLines, kStyle, kLinking, kHatching, kAnimation, kOutput};
   return groups;
 }
 

@@ -28,30 +28,39 @@ void expect_near(glm::dvec3 a, glm::dvec3 b, double tol = 1e-12) {
 
 }  // namespace
 
-TEST(pose, turntable_turns_meshes_orbit_turns_the_camera_the_other_way) {
-  Animation a;
-  a.turntable_deg = 360;
+TEST(pose, turntable_and_orbit) {
   const FrameRange t{1, 4};  // N = 4: frames at 0°, 90°, 180°, 270°
   const TurnAxis axis{{0, 0, 0}, {0, 0, 1}};
+  // A turntable of the whole scene is posed as the camera and the light turning back.
+  Animation a;
+  a.turntable_deg = 360;
   const FramePose p = pose_at(a, t, camera(), axis, {1, 0, 0}, 2, 2);
-  ASSERT_EQ(p.motion.size(), 2u);
-  expect_near(glm::dvec3(p.motion[0] * glm::dvec4(1, 0, 0, 1)), {0, 1, 0});  // +90° about z
-  EXPECT_TRUE(p.meshes_move);
-  expect_near(p.camera.eye, camera().eye);
-  expect_near(p.light_dir, {1, 0, 0});  // the light stays in the world
-  EXPECT_FALSE(pose_at(a, t, camera(), axis, {1, 0, 0}, 2, 1).meshes_move);  // frame 1: 0°
-
+  EXPECT_FALSE(p.meshes_move);
+  expect_near(p.camera.eye, {0, -4, 1});  // −90° about z
+  expect_near(p.light_dir, {0, -1, 0});   // the light fixed in the world, seen from the mesh
+  // An orbit turns the camera the same way, the light stays.
   Animation o;
   o.orbit_deg = 360;
   const FramePose q = pose_at(o, t, camera(), axis, {1, 0, 0}, 2, 2);
   EXPECT_FALSE(q.meshes_move);
-  expect_near(q.camera.eye, {0, -4, 1});  // −90° about z
+  expect_near(q.camera.eye, p.camera.eye, 0.0);  // the very same numbers
   expect_near(q.camera.up, {0, 0, 1});
-  // The same view: the turned mesh from the fixed camera, the fixed mesh from the turned one.
+  expect_near(q.light_dir, {1, 0, 0});
+  // With mesh keys, the turntable moves the meshes: +90° about z at frame 2, camera fixed.
+  Animation m = a;
+  m.meshes.push_back({1, {{1, {0, 0, 0}}}, {}, {}});
+  const FramePose r = pose_at(m, t, camera(), axis, {1, 0, 0}, 2, 2);
+  ASSERT_EQ(r.motion.size(), 2u);
+  EXPECT_TRUE(r.meshes_move);
+  expect_near(glm::dvec3(r.motion[0] * glm::dvec4(1, 0, 0, 1)), {0, 1, 0});
+  expect_near(r.camera.eye, camera().eye);
+  expect_near(r.light_dir, {1, 0, 0});
+  // Both ways show the same: the turned mesh from the fixed camera, the mesh from the turned one.
   const glm::dvec3 point(0.3, -0.2, 0.5);
-  const glm::dvec3 seen_turned = project_to_image(camera().view(), glm::dvec3(p.motion[0] * glm::dvec4(point, 1)), 1, 1);
+  const glm::dvec3 seen_turned = project_to_image(camera().view(), glm::dvec3(r.motion[0] * glm::dvec4(point, 1)), 1, 1);
   const glm::dvec3 seen_orbit = project_to_image(q.camera.view(), point, 1, 1);
   expect_near(seen_turned, seen_orbit, 1e-12);
+  EXPECT_FALSE(pose_at(m, t, camera(), axis, {1, 0, 0}, 2, 1).meshes_move);  // frame 1: 0°
 }
 
 TEST(pose, zoom_and_light_turn) {

@@ -10,35 +10,16 @@
 
 #include <pugixml.hpp>
 
+#include "support/cli.h"
 #include "support/scenes.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct CliRun {
-  int code = -1;
-  std::string output;  // stdout and stderr
-};
+using CliRun = inkline::test::CommandRun;
+CliRun run(const std::string& args, const std::string& cwd) { return inkline::test::run_inkline(args, cwd); }
 
-CliRun run(const std::string& args, const std::string& cwd) {
-  const std::string cmd = "cd '" + cwd + "' && '" INKLINE_BINARY "' " + args + " 2>&1";
-  CliRun r;
-  FILE* p = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 void write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
 
@@ -77,13 +58,13 @@ TEST(cli, issue_command_writes_svg_pdf_png_and_stats) {
   size_t paths = 0;
   for (auto p : doc.select_nodes("//path")) paths += p.node().attribute("d") ? 1 : 0;
   // One SVG path per linked path, as the stats count them.
-  const std::string json = slurp(dir + "/t.json");
+  const std::string json = inkline::test::slurp(dir + "/t.json");
   const size_t at = json.find("\"paths\": ");
   ASSERT_NE(at, std::string::npos) << json;
   EXPECT_EQ(paths, std::stoul(json.substr(at + 9)));
   EXPECT_GT(paths, 50u);
-  EXPECT_EQ(slurp(dir + "/t.pdf").rfind("%PDF-", 0), 0u);
-  EXPECT_EQ(slurp(dir + "/t.png").substr(1, 3), "PNG");
+  EXPECT_EQ(inkline::test::slurp(dir + "/t.pdf").rfind("%PDF-", 0), 0u);
+  EXPECT_EQ(inkline::test::slurp(dir + "/t.png").substr(1, 3), "PNG");
   // The stats have the documented shape.
   for (const char* key : {"\"frames\"", "\"frame\": 1", "\"load\"", "\"detect\"", "\"id_image\"",
                           "\"visibility\"", "\"export\"", "\"total\"", "\"faces\": 5660",
@@ -99,7 +80,7 @@ TEST(cli, same_inputs_give_byte_identical_files) {
   ASSERT_EQ(run(kIssueCommand, a).code, 0);
   ASSERT_EQ(run(kIssueCommand, b).code, 0);
   for (const char* f : {"t.svg", "t.pdf", "t.png"})
-    EXPECT_TRUE(slurp(a + "/" + f) == slurp(b + "/" + f)) << f << " differs between runs";
+    EXPECT_TRUE(inkline::test::slurp(a + "/" + f) == inkline::test::slurp(b + "/" + f)) << f << " differs between runs";
 }
 
 TEST(cli, help_and_version) {
@@ -151,7 +132,7 @@ TEST_P(cli_bad_input, clear_message_exit_2_no_output) {
   }
   EXPECT_NE(r.output.find(c.expected), std::string::npos) << r.output;
   EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one line: " << r.output;
-  EXPECT_EQ(slurp(dir + "/out.svg"), "old");
+  EXPECT_EQ(inkline::test::slurp(dir + "/out.svg"), "old");
   EXPECT_TRUE(no_files_but(dir, {c.file, "out.svg"})) << "no partial output";
 }
 
@@ -201,7 +182,7 @@ TEST(cli, color_paths_and_absorb) {
   const std::string dir = inkline::test::fresh_dir("cli-color-paths");
   const std::string mesh = "render '" + kTriceratops + "' --fit --eye 2.5,-2.5,1.8 ";
   ASSERT_EQ(run(mesh + "--color-paths -o a.svg -o b.svg", dir).code, 0);
-  EXPECT_EQ(slurp(dir + "/a.svg"), slurp(dir + "/b.svg"));
+  EXPECT_EQ(inkline::test::slurp(dir + "/a.svg"), inkline::test::slurp(dir + "/b.svg"));
   auto strokes = [&](const std::string& file) {
     pugi::xml_document doc;
     EXPECT_TRUE(doc.load_file((dir + "/" + file).c_str()));

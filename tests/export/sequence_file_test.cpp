@@ -17,6 +17,7 @@
 #include "core/errors.h"
 #include "export/sequence_frames.h"
 #include "export/write_frame.h"
+#include "support/cli.h"
 #include "support/scenes.h"
 
 using namespace inkline;
@@ -43,15 +44,7 @@ std::set<std::string> listing(const std::string& dir) {
 }
 
 // The standard output of a shell command.
-std::string run(const std::string& command) {
-  std::string out;
-  FILE* p = popen(command.c_str(), "r");
-  if (!p) return out;
-  char buf[4096];
-  for (size_t n; (n = fread(buf, 1, sizeof buf, p)) > 0;) out.append(buf, n);
-  pclose(p);
-  return out;
-}
+std::string run(const std::string& command) { return test::run_shell(command).output; }
 
 // Each "Page size:" (one page) or "Page N size:" (a range) of pdfinfo's report, in order.
 std::vector<std::string> page_sizes(const std::string& pdfinfo_report) {

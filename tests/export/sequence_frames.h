@@ -48,11 +48,5 @@ inline Frame ring_frame(int index, int width = 240, int height = 160) {
   return f;
 }
 
-inline std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 }  // namespace inkline::test

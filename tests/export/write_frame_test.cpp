@@ -37,12 +37,6 @@ Frame one_line_frame() {
   f.add_layer(make_layer(LayerKind::Lines, "lines", {s}));
   return f;
 }
-std::string slurp(const std::string& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 }  // namespace
 
 // SVG user units are image-space pixels: width/height in px and a matching viewBox; the
@@ -50,7 +44,7 @@ std::string slurp(const std::string& p) {
 TEST(write_frame, svg_is_in_pixels_and_leaves_no_temporary) {
   const std::string dir = inkline::test::fresh_dir("write-svg");
   write_frame(one_line_frame(), dir + "/sub/f.svg");
-  const std::string svg = slurp(dir + "/sub/f.svg");
+  const std::string svg = inkline::test::slurp(dir + "/sub/f.svg");
   EXPECT_NE(svg.find("width=\"40px\""), std::string::npos) << svg;
   EXPECT_NE(svg.find("height=\"20px\""), std::string::npos);
   EXPECT_NE(svg.find("viewBox=\"0 0 40 20\""), std::string::npos);
@@ -63,6 +57,6 @@ TEST(write_frame, pdf_and_png_are_byte_identical_across_writes) {
   for (const char* ext : {".pdf", ".png", ".svg"}) {
     write_frame(one_line_frame(), dir + "/a" + ext);
     write_frame(one_line_frame(), dir + "/b" + ext);
-    EXPECT_EQ(slurp(dir + "/a" + ext), slurp(dir + "/b" + ext)) << ext;
+    EXPECT_EQ(inkline::test::slurp(dir + "/a" + ext), inkline::test::slurp(dir + "/b" + ext)) << ext;
   }
 }

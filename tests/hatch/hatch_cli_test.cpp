@@ -11,12 +11,6 @@
 namespace inkline {
 namespace {
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 TEST(hatch_cli, same_inputs_give_byte_identical_svg) {
   const std::string mesh = std::string(INKLINE_SOURCE_DIR) + "/samples/meshes/triceratops.off";
@@ -28,7 +22,7 @@ TEST(hatch_cli, same_inputs_give_byte_identical_svg) {
                             "/" + name + ".svg";
     ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   }
-  const std::string a = slurp(dir + "/a.svg"), b = slurp(dir + "/b.svg");
+  const std::string a = inkline::test::slurp(dir + "/a.svg"), b = inkline::test::slurp(dir + "/b.svg");
   EXPECT_GT(a.size(), 10000u);
   EXPECT_EQ(a, b);
 }

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <unistd.h>
 
 #include "pipeline/prepare_scene.h"
@@ -51,6 +53,13 @@ std::unique_ptr<MeshGeometry> sample_geometry(const std::string& name) {
 
 Camera foundation_camera(const MeshGeometry& g, int size) {
   return look_at(g, {2.5, -2.5, 1.8}, glm::dvec3(0.0), size, size, 35.0);
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 std::string fresh_dir(const std::string& name) {

@@ -35,6 +35,9 @@ std::unique_ptr<MeshGeometry> sample_geometry(const std::string& name);
 /// The foundation issue's camera: eye (2.5,-2.5,1.8), target 0, up z, fov 35, 512².
 Camera foundation_camera(const MeshGeometry& g, int size = 512);
 
+/// The bytes of a file ("" when it cannot be read).
+std::string slurp(const std::string& path);
+
 /// A fresh, empty folder under the test temp dir.
 std::string fresh_dir(const std::string& name);
 
