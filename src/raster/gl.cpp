@@ -23,16 +23,18 @@ GLuint compile(GLenum type, const char* src) {
   return s;
 }
 
-// Reads the bound framebuffer bottom-up and flips it into image-space rows.
+// Reads the bound framebuffer (rows bottom-up) straight into the result and turns the rows
+// over in place: one buffer, no second copy.
 template <class Pixel>
 std::vector<Pixel> read_top_down(int width, int height) {
   static_assert(sizeof(Pixel) == 4, "one RGBA8 pixel");
-  std::vector<Pixel> bottom_up(size_t(width) * size_t(height)), out(bottom_up.size());
+  std::vector<Pixel> out(size_t(width) * size_t(height));
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, bottom_up.data());
-  for (int y = 0; y < height; ++y)
-    std::copy_n(bottom_up.begin() + ptrdiff_t(size_t(height - 1 - y) * size_t(width)), width,
-                out.begin() + ptrdiff_t(size_t(y) * size_t(width)));
+  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, out.data());
+  for (int y = 0; y < height / 2; ++y)
+    std::swap_ranges(out.begin() + ptrdiff_t(size_t(y) * size_t(width)),
+                     out.begin() + ptrdiff_t(size_t(y + 1) * size_t(width)),
+                     out.begin() + ptrdiff_t(size_t(height - 1 - y) * size_t(width)));
   return out;
 }
 

@@ -158,10 +158,26 @@ TEST(cli, unwritable_output_folder) {
   if (!fs::exists(kTriceratops)) GTEST_SKIP() << "run samples/fetch-meshes.sh";
   const std::string dir = inkline::test::fresh_dir("cli-unwritable");
   write(dir + "/blocker", "a file, not a folder");
-  const CliRun r = run("render '" + kTriceratops + "' -o blocker/t.svg", dir);
+  const CliRun r = run("render '" + kTriceratops + "' -o new/t.png -o blocker/t.svg --stats s.json", dir);
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("blocker/t.svg"), std::string::npos) << r.output;
-  EXPECT_TRUE(no_files_but(dir, {"blocker"}));
+  EXPECT_TRUE(no_files_but(dir, {"blocker"})) << "all of a frame's files, or none (nor their folders)";
+}
+
+// A scene file writes only below the current folder, unless --allow-outside; -o anywhere.
+TEST(cli, scene_outputs_stay_in_the_current_folder) {
+  if (!fs::exists(kTriceratops)) GTEST_SKIP() << "run samples/fetch-meshes.sh";
+  const std::string dir = inkline::test::fresh_dir("cli-outside");
+  fs::create_directories(dir + "/work");
+  write(dir + "/work/s.xml", "<inkline><mesh file=\"" + kTriceratops + "\"/><output name=\"../up\" formats=\"svg\"/></inkline>");
+  CliRun r = run("render s.xml", dir + "/work");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("s.xml: output '../up.svg' lies outside the current folder"), std::string::npos) << r.output;
+  EXPECT_TRUE(no_files_but(dir, {"work"}));
+  EXPECT_EQ(run("render s.xml -q --allow-outside", dir + "/work").code, 0);
+  EXPECT_TRUE(fs::exists(dir + "/up.svg"));
+  EXPECT_EQ(run("render s.xml -q -o ../other.svg", dir + "/work").code, 0);  // -o may
+  EXPECT_TRUE(fs::exists(dir + "/other.svg"));
 }
 
 // The scene line number is part of the message for scene errors.
