@@ -218,7 +218,7 @@ FileFormat sequence_format(const std::string& path) {
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
   if (ext == ".pdf") return FileFormat::Pdf;
   if (ext == ".svg") return FileFormat::Svg;
-  throw InputError(path, "unknown sequence format '" + ext + "' (use .pdf for a page per frame or .svg to animate)");
+  throw InputError(path, "unknown sequence format " + quote(ext) + " (use .pdf for a page per frame or .svg to animate)");
 }
 
 std::string size_text(int width, int height) { return std::to_string(width) + "x" + std::to_string(height); }
@@ -272,6 +272,11 @@ void SequenceFile::finish() {
   finished_ = true;  // a failed completion is not retried: the destructor removes the file
   impl_->writer->finish();
   impl_->out.close();
+}
+
+void SequenceFile::commit() {
+  if (!finished_ || committed_) throw InternalError(path_ + ": commit() before finish() or twice");
+  committed_ = true;
   impl_->tmp.commit();
 }
 

@@ -16,7 +16,9 @@ namespace inkline {
 
 /// One file holding a whole sequence of frames: a PDF with one page per frame, or an SVG
 /// that plays the frames in turn, looping (inkline's --animate). Written to a temporary file
-/// as the frames come and renamed onto the target by finish(): it appears whole or not at all.
+/// as the frames come, completed by finish() and renamed onto the target by commit(): it
+/// appears whole or not at all (and together with the other files of a run, whose commits
+/// follow every finish()).
 class SequenceFile {
  public:
   /// path's extension picks the format (case-insensitive): .pdf (a page per frame) or .svg
@@ -26,7 +28,7 @@ class SequenceFile {
   /// Creates missing parent folders and the temporary file beside the target: InputError
   /// naming the path when either cannot be made.
   SequenceFile(const std::string& path, int frame_count, double fps);
-  ~SequenceFile();  // without finish(): the temporary file is removed, the target untouched
+  ~SequenceFile();  // without commit(): the temporary file is removed, the target untouched
   SequenceFile(const SequenceFile&) = delete;
   SequenceFile& operator=(const SequenceFile&) = delete;
 
@@ -39,10 +41,13 @@ class SequenceFile {
   /// write is an InputError naming the path.
   void add(const Frame& frame);
 
-  /// Completes the file and renames it onto the target. InputError (naming the path) when
+  /// Completes the file, still under its temporary name. InputError (naming the path) when
   /// fewer than frame_count frames were added or the file cannot be written; calling it
   /// twice is an InternalError.
   void finish();
+  /// Renames the finished file onto the target (InputError naming it when it cannot);
+  /// before finish() it is an InternalError.
+  void commit();
 
   const std::string& path() const { return path_; }  // the target
 
@@ -53,6 +58,7 @@ class SequenceFile {
   int added_ = 0;              // frames added so far
   int width_ = 0, height_ = 0;  // the first frame's size [output px]
   bool finished_ = false;
+  bool committed_ = false;
   std::unique_ptr<Impl> impl_;
 };
 

@@ -19,7 +19,7 @@ FileFormat format_of(const std::string& path) {
   if (ext == ".svg") return FileFormat::Svg;
   if (ext == ".pdf") return FileFormat::Pdf;
   if (ext == ".png") return FileFormat::Png;
-  throw InputError(path, "unknown output format '" + ext + "' (use .svg, .pdf or .png)");
+  throw InputError(path, "unknown output format " + quote(ext) + " (use .svg, .pdf or .png)");
 }
 
 std::string expand_pattern(const std::string& pattern, int frame_number) {

@@ -79,7 +79,7 @@ int bench_accuracy_command(int argc, char** argv) {
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) throw InputError("option '" + a + "': needs a value");
+      if (i + 1 >= args.size()) throw InputError("option " + quote(a) + ": needs a value");
       return args[++i];
     };
     if (a == "--help" || a == "-h") {
@@ -105,7 +105,7 @@ int bench_accuracy_command(int argc, char** argv) {
     } else if (a == "--reps") reps = std::max(1, int(parse_number(a, value())));
     else if (a == "--out") out_path = value();
     else if (a == "--plot") plot_path = value();
-    else throw InputError("unknown option '" + a + "' (see inkline bench-accuracy --help)");
+    else throw InputError("unknown option " + quote(a) + " (see inkline bench-accuracy --help)");
   }
 
   std::vector<Row> rows;

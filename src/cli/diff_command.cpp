@@ -33,7 +33,7 @@ int diff_command(int argc, char** argv) {
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) throw InputError("option '" + a + "': needs a value");
+      if (i + 1 >= args.size()) throw InputError("option " + quote(a) + ": needs a value");
       return args[++i];
     };
     if (a == "--help" || a == "-h") {
@@ -48,7 +48,7 @@ int diff_command(int argc, char** argv) {
     } else if (a == "--json") {
       json = true;
     } else if (!a.empty() && a[0] == '-') {
-      throw InputError("unknown option '" + a + "' (see inkline diff --help)");
+      throw InputError("unknown option " + quote(a) + " (see inkline diff --help)");
     } else {
       files.push_back(a);
     }

@@ -6,7 +6,6 @@
 
 #include "core/errors.h"
 #include "core/limits.h"
-#include "core/tolerances.h"
 #include "scene/parse_text.h"
 
 namespace inkline {
@@ -35,7 +34,7 @@ constexpr int kHelpColumn = 22;  // where the flag descriptions of --help start
 constexpr int kHelpWidth = 92;   // the widest --help line
 
 [[noreturn]] void bad(const std::string& opt, const std::string& what) {
-  throw InputError("option '" + opt + "': " + what);
+  throw InputError("option " + quote(opt) + ": " + what);
 }
 
 Complain complain_about(const std::string& flag) {
@@ -94,7 +93,7 @@ std::string help_line(const Setting<Scene>& s) {
 
 double parse_number(const std::string& opt, const std::string& text) {
   const std::optional<double> v = parse_double(text);
-  if (!v) bad(opt, "'" + text + "' is not a finite number");
+  if (!v) bad(opt, quote(text) + " is not a finite number");
   return *v;
 }
 
@@ -186,11 +185,11 @@ CliCommand parse_command_line(int argc, char** argv) {
       s->set(scratch, v, complain_about(a));
       r.settings.emplace_back(s, v);
     } else if (!a.empty() && a[0] == '-') {
-      throw InputError("unknown option '" + a + "' (see inkline render --help)");
+      throw InputError("unknown option " + quote(a) + " (see inkline render --help)");
     } else if (r.input.empty()) {
       r.input = a;
     } else {
-      throw InputError("unexpected argument '" + a + "': only one INPUT is taken");
+      throw InputError("unexpected argument " + quote(a) + ": only one INPUT is taken");
     }
   }
   if (r.input.empty()) throw InputError("inkline render: missing INPUT (a scene or mesh file)");
@@ -199,16 +198,15 @@ CliCommand parse_command_line(int argc, char** argv) {
 
 void apply_settings(const RenderArgs& args, Scene& scene) {
   for (const auto& [s, v] : args.settings) s->set(scene, v, complain_about(s->flag));
-  const Camera& cam = scene.camera;
-  if (cam.eye == cam.target)
-    throw InputError("options '--eye' and '--target': the eye is at the target");
-  if (glm::length(glm::cross(glm::normalize(cam.target - cam.eye), glm::normalize(cam.up))) <
-      tol::kMinUpViewSine)
-    throw InputError("option '--up': parallel to the view direction (or zero)");
-  const int longest = std::max(cam.width, cam.height);
-  if (std::ceil(scene.frame.id_scale * longest) > limits::kMaxImageSidePx)
-    throw InputError("options '--id-scale' and '--size': the ID image would be larger than " +
-                     std::to_string(limits::kMaxImageSidePx) + " px");
+  // The scene file's camera was checked as it was read: a problem now comes from the options.
+  if (const std::string problem = camera_problem(scene.camera); !problem.empty()) {
+    std::string flags;
+    for (const auto& [s, v] : args.settings)
+      if (s->element == "camera" && flags.find("'" + s->flag + "'") == std::string::npos)
+        flags += (flags.empty() ? "'" : ", '") + s->flag + "'";
+    if (flags.empty()) throw InputError(scene.source, "<camera>: " + problem);
+    throw InputError("camera option " + flags + ": " + problem);
+  }
   if (!args.outputs.empty()) {
     scene.output.name.clear();
     scene.output.files = args.outputs;

@@ -1,5 +1,7 @@
 #include "cli/render_command.h"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -12,8 +14,10 @@
 #include "pipeline/prepare_scene.h"
 #include "pipeline/render_frame.h"
 #include "pipeline/sequence.h"
+#include "raster/gl_context.h"
 #include "raster/scene_renderers.h"
 #include "scene/load_scene.h"
+#include "scene/parse_text.h"
 #include "scene/resolve_styles.h"
 
 namespace fs = std::filesystem;
@@ -160,19 +164,22 @@ int render_sequence(const RenderArgs& args, const Scene& scene, const PreparedSc
     stats.push_back(frame_stats(r, export_ms, frame_timer.ms()));
     progress.frame_done();
   }
+  // The files of the whole sequence and the stats appear together or not at all.
+  Timer finish_timer;
+  for (auto& w : whole) w->finish();
+  seq.writing_ms += finish_timer.ms();
+  seq.frames_ms = frames_timer.ms();
+  seq.total_ms = total.ms();
+  OutputFiles last;
+  if (!args.stats_path.empty()) last.add(args.stats_path, stats_json(stats, &seq));
   for (auto& w : whole) {
-    Timer t;
-    w->finish();
-    seq.writing_ms += t.ms();
+    w->commit();
     written.push_back(w->path());
     announce(w->path());
   }
-  seq.frames_ms = frames_timer.ms();
-  seq.total_ms = total.ms();
-  if (!args.stats_path.empty()) {
-    write_text_file(args.stats_path, stats_json(stats, &seq));
-    written.push_back(args.stats_path);
-    announce(args.stats_path);
+  for (const std::string& path : last.commit()) {
+    written.push_back(path);
+    announce(path);
   }
   if (progress_shown && !written.empty()) {  // the bar stood in for the list: sum it up
     std::cout << written.front();
@@ -207,6 +214,24 @@ void check_scene_outputs(const Scene& scene, const RenderArgs& args) {
   }
 }
 
+// The images the frames need fit the OpenGL's largest image side (queried: 16384 px with
+// Debian 12's OSMesa), checked before anything is drawn so that the message names the scene.
+void check_image_sizes(const Scene& scene, const FrameOptions& opt) {
+  const int limit = shared_gl_context().max_size();
+  const Camera& cam = scene.camera;
+  const int id_w = std::max(1, int(std::lround(cam.width * opt.id_scale)));
+  const int id_h = std::max(1, int(std::lround(cam.height * opt.id_scale)));
+  const auto size = [](int w, int h) { return std::to_string(w) + "x" + std::to_string(h) + " px"; };
+  if (std::max(id_w, id_h) > limit)
+    throw InputError(scene.source, "the ID image would be " + size(id_w, id_h) + " (id-scale " +
+                                       format_number(opt.id_scale) + " × size " + size(cam.width, cam.height) +
+                                       "), more than the OpenGL limit of " + std::to_string(limit) +
+                                       " px a side: lower the size or the id-scale");
+  if (opt.hatch.enabled && std::max(cam.width, cam.height) > limit)
+    throw InputError(scene.source, "hatching draws tone images of the output size " + size(cam.width, cam.height) +
+                                       ", more than the OpenGL limit of " + std::to_string(limit) + " px a side");
+}
+
 }  // namespace
 
 Scene make_scene(const RenderArgs& args) {
@@ -228,8 +253,9 @@ int render_command(const RenderArgs& args) {
   const Scene scene = make_scene(args);
   check_scene_outputs(scene, args);
   remove_stale_temporaries(targets_of(scene, args));
-  const PreparedScene prepared = prepare_scene(scene);
   const FrameOptions opt = frame_options(scene);
+  check_image_sizes(scene, opt);
+  const PreparedScene prepared = prepare_scene(scene);
   if (is_sequence(scene)) return render_sequence(args, scene, prepared, opt, total);
   return render_still(args, scene, prepared, opt, total);
 }

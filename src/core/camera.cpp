@@ -1,6 +1,7 @@
 #include "core/camera.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -21,6 +22,30 @@ glm::dmat4 Camera::projection() const {
 }
 
 glm::dvec3 Camera::view_dir() const { return glm::normalize(target - eye); }
+
+namespace {
+template <class M>
+bool all_finite(const M& m) {
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r)
+      if (!std::isfinite(m[c][r])) return false;
+  return true;
+}
+}  // namespace
+
+std::string camera_problem(const Camera& cam) {
+  const glm::dvec3 d = cam.target - cam.eye;
+  if (!std::isfinite(glm::dot(d, d)))
+    return "the eye and the target are too far apart (the view's arithmetic overflows)";
+  if (d == glm::dvec3(0.0)) return "the eye is at the target";
+  if (!(glm::length(glm::cross(glm::normalize(d), glm::normalize(cam.up))) >= tol::kMinUpViewSine))
+    return "up is parallel to the view direction (target - eye), or zero";
+  if (!all_finite(cam.view())) return "the view does not come out finite (coordinates too large)";
+  if (cam.near_plane != 0.0 && cam.far_plane != 0.0 && !all_finite(cam.projection()))
+    return "the projection does not come out finite (field of view, height or depth range too "
+           "small or too large)";
+  return "";
+}
 
 Camera with_depth_range(Camera cam, glm::dvec3 centre, double radius) {
   const double r = std::max(radius, tol::kMinBoundsRadius) * tol::kDepthRangeMargin;

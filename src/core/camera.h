@@ -2,6 +2,8 @@
 // The camera, exactly as docs/design.md states: glm::lookAt(eye, target, up) and
 // glm::perspective(radians(fovy), W / H, near, far) (or glm::ortho). Image space: x right,
 // y down, origin top-left, output pixels: x = (x_ndc + 1) / 2 * W, y = (1 - y_ndc) / 2 * H.
+#include <string>
+
 #include <glm/glm.hpp>
 
 namespace inkline {
@@ -23,6 +25,12 @@ struct Camera {
   glm::dmat4 view_projection() const { return projection() * view(); }
   glm::dvec3 view_dir() const;    // unit, from eye towards target
 };
+
+/// Why the camera cannot be used, in a phrase ("" when it can): the eye at the target, up
+/// parallel to the view direction, or a view (and, when near and far are set, a projection)
+/// that does not come out finite, as when eye and target are so far apart that their
+/// distance overflows.
+std::string camera_problem(const Camera& cam);
 
 /// Sets automatic near/far planes (those left at 0) to enclose a bounding sphere.
 Camera with_depth_range(Camera cam, glm::dvec3 centre, double radius);

@@ -2,9 +2,30 @@
 
 #include <sstream>
 
+#include "core/limits.h"
+
 namespace inkline {
 
-static std::string located(const std::string& file, const std::string& what, int line) {
+namespace {
+
+// Escapes control characters and cuts the text after max_bytes (at a UTF-8 character's
+// start), marking the cut with "…".
+std::string one_line(const std::string& text, size_t max_bytes) {
+  static const char* hex = "0123456789abcdef";
+  std::string out;
+  for (size_t i = 0; i < text.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if (out.size() >= max_bytes && (c & 0xC0) != 0x80) return out + "…";
+    if (c == '\n') out += "\\n";
+    else if (c == '\r') out += "\\r";
+    else if (c == '\t') out += "\\t";
+    else if (c < 0x20 || c == 0x7f) out += std::string("\\x") + hex[c >> 4] + hex[c & 15];
+    else out += char(c);
+  }
+  return out;
+}
+
+std::string located(const std::string& file, const std::string& what, int line) {
   std::ostringstream s;  // (not string +: GCC 12 warns falsely there, bug 105329)
   s << file;
   if (line > 0) s << ':' << line;
@@ -12,7 +33,14 @@ static std::string located(const std::string& file, const std::string& what, int
   return s.str();
 }
 
+}  // namespace
+
+InputError::InputError(const std::string& what)
+    : std::runtime_error(one_line(what, limits::kMaxMessageBytes)) {}
+
 InputError::InputError(const std::string& file, const std::string& what, int line)
-    : std::runtime_error(located(file, what, line)) {}
+    : std::runtime_error(one_line(located(file, what, line), limits::kMaxMessageBytes)) {}
+
+std::string quote(const std::string& text) { return "'" + one_line(text, 40) + "'"; }
 
 }  // namespace inkline

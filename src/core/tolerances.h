@@ -78,8 +78,9 @@ constexpr double kExactMinLengthPx = 1e-9;  // [output px]
 /// segments and every elimination removes one, so passes stop changing anything; this only
 /// bounds the loop.
 constexpr int kOverlapMaxPasses = 16;  // [passes]
-/// Parasite absorption: side of the grid cells indexing the kept pieces, a few times the
-/// reach, so that a piece is listed in few cells and a cell holds few pieces.
+/// Parasite absorption: smallest side of the grid cells indexing the kept pieces, a few
+/// times the reach, so that a piece is listed in few cells and a cell holds few pieces
+/// (cells grow when the image is large for its count of pieces).
 constexpr double kAbsorbCellPx = 4.0;  // [output px]
 
 /// Bézier fitting (Schneider): Newton reparameterisation rounds before a piece is split

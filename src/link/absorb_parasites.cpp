@@ -65,13 +65,15 @@ Interval in_capsule(glm::dvec2 a, glm::dvec2 d, glm::dvec2 p, glm::dvec2 q, doub
 }
 
 /// Kept pieces, listed in the cells of a dense grid over the box `lo`–`hi` (every piece
-/// lies inside it) that their box widened by the reach touches.
+/// lies inside it) that the piece widened by the reach can touch. The cells are at least
+/// kCellPx a side and grow with the box so that there are at most a few per piece: memory
+/// and time stay linear in the pieces' count and length, whatever the image size.
 class KeptGrid {
  public:
-  KeptGrid(glm::dvec2 lo, glm::dvec2 hi, double reach)
-      : reach_(reach), lo_(lo - reach),
-        nx_(int64_t(std::floor((hi.x - lo.x + 2 * reach) / kCellPx)) + 1),
-        ny_(int64_t(std::floor((hi.y - lo.y + 2 * reach) / kCellPx)) + 1),
+  KeptGrid(glm::dvec2 lo, glm::dvec2 hi, double reach, size_t pieces)
+      : reach_(reach), lo_(lo - reach), cell_(cell_side(hi - lo + 2 * reach, pieces)),
+        nx_(int64_t(std::floor((hi.x - lo.x + 2 * reach) / cell_)) + 1),
+        ny_(int64_t(std::floor((hi.y - lo.y + 2 * reach) / cell_)) + 1),
         cells_(size_t(nx_ * ny_)) {}
   void add(const Piece& p) {
     const int32_t id = int32_t(pieces_.size());
@@ -105,19 +107,41 @@ class KeptGrid {
   }
 
  private:
+  // At least kCellPx, and large enough for at most about kCellsPerPiece cells per piece
+  // (also when the box is a thin strip).
+  static double cell_side(glm::dvec2 extent, size_t pieces) {
+    constexpr double kCellsPerPiece = 4.0;
+    const double cells = std::max(1024.0, kCellsPerPiece * double(pieces));
+    return std::max({kCellPx, std::sqrt(extent.x * extent.y / cells), std::max(extent.x, extent.y) / cells});
+  }
+  // Calls f on every cell within the reach of p (and a few more): column by column, the
+  // cells beside the part of p whose x lies in the column widened by the reach.
   template <class F>
   void for_cells(const Piece& p, F&& f) const {
+    const double r = reach_ * (1.0 + 1e-9) + cell_ * 1e-9;  // never short by rounding
     auto cell = [&](double v, double lo, int64_t n) {
-      return std::clamp(int64_t(std::floor((v - lo) / kCellPx)), int64_t(0), n - 1);
+      return std::clamp(int64_t(std::floor((v - lo) / cell_)), int64_t(0), n - 1);
     };
-    const glm::dvec2 a = glm::min(p.first, p.second) - reach_, b = glm::max(p.first, p.second) + reach_;
-    const int64_t x0 = cell(a.x, lo_.x, nx_), x1 = cell(b.x, lo_.x, nx_);
-    const int64_t y0 = cell(a.y, lo_.y, ny_), y1 = cell(b.y, lo_.y, ny_);
-    for (int64_t y = y0; y <= y1; ++y)
-      for (int64_t x = x0; x <= x1; ++x) f(size_t(y * nx_ + x));
+    const glm::dvec2 a = p.first, d = p.second - p.first;
+    const int64_t x0 = cell(std::min(a.x, p.second.x) - r, lo_.x, nx_);
+    const int64_t x1 = cell(std::max(a.x, p.second.x) + r, lo_.x, nx_);
+    for (int64_t x = x0; x <= x1; ++x) {
+      double t0 = 0.0, t1 = 1.0;
+      if (d.x != 0.0 && x0 != x1) {
+        const double c0 = lo_.x + double(x) * cell_ - r, c1 = c0 + cell_ + 2.0 * r;
+        const double ta = (c0 - a.x) / d.x, tb = (c1 - a.x) / d.x;
+        t0 = std::max(0.0, std::min(ta, tb));
+        t1 = std::min(1.0, std::max(ta, tb));
+        if (t0 > t1) continue;
+      }
+      const double ya = a.y + t0 * d.y, yb = a.y + t1 * d.y;
+      const int64_t y0 = cell(std::min(ya, yb) - r, lo_.y, ny_), y1 = cell(std::max(ya, yb) + r, lo_.y, ny_);
+      for (int64_t y = y0; y <= y1; ++y) f(size_t(y * nx_ + x));
+    }
   }
   double reach_;
   glm::dvec2 lo_;
+  double cell_;
   int64_t nx_, ny_;
   std::vector<Piece> pieces_;
   std::vector<std::vector<int32_t>> cells_;
@@ -156,7 +180,8 @@ std::vector<uint8_t> absorb(const Items& items, double reach, bool round_ends) {
   std::map<uint32_t, KeptGrid> grids;  // per scene mesh
   for (int32_t i : order) {
     const size_t b = items.first[size_t(i)], e = items.first[size_t(i) + 1];
-    KeptGrid& grid = grids.try_emplace(items.mesh[size_t(i)], lo, hi, reach).first->second;
+    KeptGrid& grid =
+        grids.try_emplace(items.mesh[size_t(i)], lo, hi, reach, items.pieces.size()).first->second;
     bool covered = b < e;
     for (size_t k = b; k < e && covered; ++k) covered = grid.covers(items.pieces[k], round_ends);
     if (covered) {

@@ -101,6 +101,8 @@ PreparedScene prepare_scene(const Scene& scene) {
 
   out.camera = scene.camera_given ? scene.camera : frame_outline(scene.camera, out.geometry);
   out.camera = with_scene_depth_range(out.camera, out.geometry);
+  if (const std::string problem = camera_problem(out.camera); !problem.empty())
+    throw InputError(scene.source, (scene.camera_given ? "the camera: " : "the automatic camera: ") + problem);
   out.load_ms = timer.ms();
   return out;
 }

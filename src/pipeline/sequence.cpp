@@ -3,8 +3,10 @@
 #include <glm/glm.hpp>
 
 #include "core/errors.h"
+#include "core/limits.h"
 #include "core/timer.h"
 #include "core/tolerances.h"
+#include "scene/parse_text.h"
 #include "stylize/style_frame.h"
 
 namespace inkline {
@@ -64,13 +66,14 @@ animate::FramePose Sequence::pose(int frame) const {
 Camera Sequence::camera_of(const animate::FramePose& p, int frame) const {
   const Camera& cam = p.camera;
   const std::string at = "frame " + std::to_string(frame) + ": ";
-  if (glm::length(cam.eye - cam.target) == 0.0) throw InputError(scene_.source, at + "the camera's eye is at its target");
-  if (glm::length(glm::cross(glm::normalize(cam.target - cam.eye), glm::normalize(cam.up))) < tol::kMinUpViewSine)
-    throw InputError(scene_.source, at + "the camera's up is parallel to its view direction");
-  if (!(cam.fovy_deg > 0.0 && cam.fovy_deg < 180.0))
-    throw InputError(scene_.source, at + "the camera's field of view leaves (0, 180) degrees");
+  if (!(cam.fovy_deg >= limits::kMinFovDeg && cam.fovy_deg < 180.0))
+    throw InputError(scene_.source, at + "the camera's field of view " + format_number(cam.fovy_deg) +
+                                        " leaves [" + format_number(limits::kMinFovDeg) + ", 180) degrees");
   const animate::Sphere s = animate::moved_bounds(spheres_, p.motion);
-  return with_depth_range(cam, s.centre, s.radius);
+  const Camera out = with_depth_range(cam, s.centre, s.radius);
+  if (const std::string problem = camera_problem(out); !problem.empty())
+    throw InputError(scene_.source, at + "the camera: " + problem);
+  return out;
 }
 
 Camera Sequence::camera_at(int frame) const { return camera_of(pose(frame), frame); }

@@ -13,14 +13,12 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <map>
 #include <optional>
 #include <set>
-#include <sstream>
 #include <string>
-#include <system_error>
+#include <string_view>
 #include <vector>
 
 #include <glm/gtc/matrix_access.hpp>
@@ -28,6 +26,7 @@
 #include <pugixml.hpp>
 
 #include "core/errors.h"
+#include "core/input_file.h"
 #include "core/limits.h"
 #include "core/math.h"
 #include "core/tolerances.h"
@@ -44,15 +43,24 @@ constexpr const char* kFormatVersion = "1";
 // ---------------------------------------------------------------------------------------
 // The scene file's text, for line numbers.
 
-struct SourceText {
+class SourceText {
+ public:
+  SourceText(std::string file, std::string text) : file(std::move(file)), text(std::move(text)) {
+    for (size_t i = 0; i < this->text.size(); ++i)
+      if (this->text[i] == '\n') line_ends_.push_back(i);
+  }
   std::string file;  // as the user named it: every message starts with it
   std::string text;
 
-  /// 1-based line of a byte offset into text.
+  /// 1-based line of a byte offset into text (a binary search: messages and the checks of
+  /// repeated elements ask for many).
   int line_of(ptrdiff_t offset) const {
     offset = std::clamp<ptrdiff_t>(offset, 0, static_cast<ptrdiff_t>(text.size()));
-    return 1 + static_cast<int>(std::count(text.begin(), text.begin() + offset, '\n'));
+    return 1 + int(std::lower_bound(line_ends_.begin(), line_ends_.end(), size_t(offset)) - line_ends_.begin());
   }
+
+ private:
+  std::vector<size_t> line_ends_;  // offsets of the '\n's
 };
 
 // ---------------------------------------------------------------------------------------
@@ -60,7 +68,11 @@ struct SourceText {
 
 class ElementReader {
  public:
-  ElementReader(const SourceText& src, pugi::xml_node node) : src_(src), node_(node) {}
+  ElementReader(const SourceText& src, pugi::xml_node node) : src_(src), node_(node) {
+    std::set<std::string_view> names;  // XML forbids an attribute twice; pugixml keeps both
+    for (const pugi::xml_attribute a : node_.attributes())
+      if (!names.insert(a.name()).second) fail("attribute " + quote(a.name()) + " is given twice");
+  }
 
   pugi::xml_node node() const { return node_; }
   const SourceText& source() const { return src_; }
@@ -144,7 +156,7 @@ void read_settings(ElementReader& r, const std::vector<Setting<T>>& table, T& ta
     if (s.custom || s.attribute.empty() || s.element != element) continue;
     const std::optional<std::string> v = r.take(s.attribute.c_str());
     if (!v) {
-      if (s.required) r.fail("missing required attribute '" + s.attribute + "'");
+      if (s.required) r.fail("missing required attribute " + quote(s.attribute));
       continue;
     }
     s.set(target, *v, [&](const std::string& what) { r.fail(s.attribute.c_str(), what); });
@@ -177,7 +189,7 @@ void read_children(ElementReader& parent, const ElementTable<C>& table, C& conte
     if (child.type() == pugi::node_pcdata || child.type() == pugi::node_cdata) {
       ElementReader text(parent.source(), child);
       throw InputError(parent.source().file,
-                       parent.tag() + ": unexpected text '" + trim(child.value()) + "'",
+                       parent.tag() + ": unexpected text " + quote(trim(child.value())),
                        text.line());
     }
     if (child.type() != pugi::node_element) continue;  // comments, processing instructions
@@ -226,7 +238,7 @@ void read_rotate(ElementReader& r, glm::dmat4& m) {
 void read_scale(ElementReader& r, glm::dmat4& m) {
   const std::string text = r.require("v");
   const std::vector<double> v = r.numbers("v", 0, text);
-  if (v.size() != 1 && v.size() != 3) r.fail("v", "expected 1 or 3 numbers, got '" + text + "'");
+  if (v.size() != 1 && v.size() != 3) r.fail("v", "expected 1 or 3 numbers, got " + quote(text));
   const glm::dvec3 s = v.size() == 1 ? glm::dvec3(v[0]) : glm::dvec3(v[0], v[1], v[2]);
   if (s.x == 0.0 || s.y == 0.0 || s.z == 0.0) r.fail("v", "scale factors must not be zero");
   m = glm::scale(glm::dmat4(1.0), s) * m;
@@ -288,6 +300,7 @@ void read_camera(ElementReader& r, Scene& scene) {
   if (!cam.orthographic && r.has("height")) r.fail("height", "applies to an orthographic camera only");
   if (cam.near_plane > 0.0 && cam.far_plane > 0.0 && cam.far_plane <= cam.near_plane)
     r.fail("far", "must be greater than near");
+  if (const std::string problem = camera_problem(cam); !problem.empty()) r.fail(problem);
   scene.camera_given = true;
   no_children(r);
 }
@@ -332,10 +345,6 @@ const ElementTable<Scene> kOutputElements = {
 void read_output(ElementReader& r, Scene& scene) {
   read_settings(r, scene_settings(), scene, "output");
   if (r.has("formats") && !r.has("name")) r.fail("formats", "needs a 'name' to add the extensions to");
-  const int longest = std::max(scene.camera.width, scene.camera.height);
-  if (std::ceil(scene.frame.id_scale * longest) > limits::kMaxImageSidePx)
-    r.fail("id-scale", "the ID image would be larger than " +
-                           std::to_string(limits::kMaxImageSidePx) + " px");
   read_children(r, kOutputElements, scene);
 }
 
@@ -419,12 +428,12 @@ void resolve_style_file(const Scene& scene, std::string& file) {
 /// plain line, with the attributes of style_settings() set for every kind.
 void read_style(ElementReader& r, Scene& scene) {
   const std::string name = r.require("name");
-  if (scene.styles.count(name)) r.fail("name", "style '" + name + "' is defined twice");
+  if (scene.styles.count(name)) r.fail("name", "style " + quote(name) + " is defined twice");
   KindStyles k = KindStyles::all(Style{});
   if (const std::optional<std::string> preset = r.take("preset")) {
     const auto& names = style_preset_names();
     if (std::find(names.begin(), names.end(), trim(*preset)) == names.end())
-      r.fail("preset", "expected one of " + style_preset_list() + ", got '" + *preset + "'");
+      r.fail("preset", "expected one of " + style_preset_list() + ", got " + quote(*preset));
     k = style_preset(trim(*preset));
   }
   for (Style* s : {&k.silhouette, &k.border, &k.crease}) {
@@ -454,15 +463,26 @@ const ElementTable<Scene> kSceneElements = {
 // ---------------------------------------------------------------------------------------
 // The document.
 
-std::string read_text(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    throw InputError(path, "no such file (or not a regular file)");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "cannot open the file for reading");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+/// The scene file's text, checked before it is parsed: within the size and element limits
+/// (so that the parse is bounded too) and without character references to NUL ("&#0;",
+/// which XML forbids and which would cut a value short).
+SourceText read_source(const std::string& path) {
+  SourceText src(path, read_input_file(path, limits::kMaxSceneFileBytes, "scene file"));
+  const std::string& t = src.text;
+  if (size_t(std::count(t.begin(), t.end(), '<')) > limits::kMaxSceneElements)
+    throw InputError(path, "more than " + std::to_string(limits::kMaxSceneElements) +
+                               " elements (counting every '<'), the limit of a scene file");
+  for (size_t at = t.find("&#"); at != std::string::npos; at = t.find("&#", at + 2)) {
+    size_t i = at + 2;
+    const bool hex = i < t.size() && (t[i] == 'x' || t[i] == 'X');
+    if (hex) ++i;
+    const size_t digits = i;
+    while (i < t.size() && t[i] == '0') ++i;
+    if (i > digits && i < t.size() && t[i] == ';')
+      throw InputError(path, "a character reference to NUL (" + t.substr(at, i + 1 - at) + "): XML allows none",
+                       src.line_of(ptrdiff_t(at)));
+  }
+  return src;
 }
 
 /// The <inkline> root element, checked: the only top-level element, known version.
@@ -485,7 +505,7 @@ pugi::xml_node root_element(const SourceText& src, const pugi::xml_document& doc
 }  // namespace
 
 Scene load_scene(const std::string& path) {
-  const SourceText src{path, read_text(path)};
+  const SourceText src = read_source(path);
 
   // Without parse_eol, offsets stay those of the file text ("\r\n" is not folded).
   pugi::xml_document doc;
@@ -500,7 +520,7 @@ Scene load_scene(const std::string& path) {
   const std::optional<std::string> version = root.take("version");
   if (version && trim(*version) != kFormatVersion)
     root.fail("version", "this inkline reads version " + std::string(kFormatVersion) +
-                             ", got '" + *version + "'");
+                             ", got " + quote(*version));
   root.finish();
 
   Scene scene;

@@ -7,6 +7,8 @@
 #include <sstream>
 #include <system_error>
 
+#include "core/errors.h"
+
 namespace inkline {
 
 std::string trim(const std::string& s) {
@@ -55,7 +57,7 @@ NumberList parse_numbers(const std::string& text, size_t n) {
   for (const std::string& p : pieces) {
     const std::optional<double> v = parse_double(trim(p));
     if (!v) {
-      out.error = "'" + p + "' in '" + text + "' is not a finite number";
+      out.error = quote(p) + " in " + quote(text) + " is not a finite number";
       out.values.clear();
       return out;
     }

@@ -33,7 +33,7 @@ string join(const std::vector<string>& words, const string& sep, const string& l
 
 string quoted(const std::vector<string>& words) {
   std::vector<string> q;
-  for (const string& w : words) q.push_back("'" + w + "'");
+  for (const string& w : words) q.push_back(quote(w));
   return join(q, ", ", ", ");
 }
 
@@ -41,7 +41,7 @@ string with_unit(const string& unit) { return unit.empty() ? "" : " " + unit; }
 
 double read_number(const string& text, const Complain& complain) {
   const std::optional<double> v = parse_double(trim(text));
-  if (!v) fail(complain, "'" + text + "' is not a finite number");
+  if (!v) fail(complain, quote(text) + " is not a finite number");
   return *v;
 }
 
@@ -114,7 +114,7 @@ Setting<T> boolean(Spelling at, string help, F field) {
   Setting<T> s = row<T>(at.element, at.attribute, at.flag, at.group, SettingType::Bool, "", help);
   s.set = [field](T& t, const string& text, const Complain& c) {
     const string v = trim(text);
-    if (v != "true" && v != "false") fail(c, "expected 'true' or 'false', got '" + text + "'");
+    if (v != "true" && v != "false") fail(c, "expected 'true' or 'false', got " + quote(text));
     field(t) = v == "true";
   };
   s.show = [field](const T& t) { return show_bool(field(t)); };
@@ -143,7 +143,7 @@ Setting<T> choice(Spelling at, std::vector<string> words, string help, Get field
   s.set = [field, to, words](T& t, const string& text, const Complain& c) {
     const string v = trim(text);
     if (std::find(words.begin(), words.end(), v) == words.end())
-      fail(c, "expected one of " + quoted(words) + ", got '" + text + "'");
+      fail(c, "expected one of " + quoted(words) + ", got " + quote(text));
     field(t) = to(v);
   };
   s.show = [field, from](const T& t) { return string(from(field(t))); };
@@ -182,8 +182,8 @@ FrameRange read_frames(const string& text, const Complain& c) {
   const std::optional<int> b = dash == string::npos ? a : parse_int(v.substr(dash + 1));
   if (!a || !b || *a < 0 || *b > limits::kMaxFrameNumber)
     fail(c, "expected frames A-B or a frame A, whole numbers from 0 to " +
-                std::to_string(limits::kMaxFrameNumber) + ", got '" + text + "'");
-  if (*b < *a) fail(c, "the last frame comes before the first: '" + text + "'");
+                std::to_string(limits::kMaxFrameNumber) + ", got " + quote(text));
+  if (*b < *a) fail(c, "the last frame comes before the first: " + quote(text));
   return {*a, *b};
 }
 
@@ -232,7 +232,7 @@ std::vector<Setting<Scene>> make_scene_settings() {
     s.set = [set](S& sc, const string& text, const Complain& c) { set(sc, text, c), sc.camera_given = true; };
     t.push_back(std::move(s));
   }
-  t.push_back(number<S>({"camera", "fov", "--fov", kCamera}, Range{0.0, 180.0, true, true}, "degrees",
+  t.push_back(number<S>({"camera", "fov", "--fov", kCamera}, Range{limits::kMinFovDeg, 180.0, false, true}, "degrees",
                         "perspective only: vertical field of view",
                         [](auto& s) -> auto& { return s.camera.fovy_deg; }));
   t.push_back(number<S>({"camera", "height", "", kCamera}, Range{0.0, kInf, true}, "world units",
@@ -253,7 +253,7 @@ std::vector<Setting<Scene>> make_scene_settings() {
       const std::optional<int> h = x == string::npos ? std::nullopt : parse_int(v.substr(x + 1));
       if (!w || !h || *w < 1 || *h < 1 || *w > limits::kMaxImageSidePx || *h > limits::kMaxImageSidePx)
         fail(c, "expected WIDTHxHEIGHT in pixels, each from 1 to " +
-                    std::to_string(limits::kMaxImageSidePx) + ", got '" + text + "'");
+                    std::to_string(limits::kMaxImageSidePx) + ", got " + quote(text));
       sc.camera.width = *w;
       sc.camera.height = *h;
     };
@@ -264,7 +264,7 @@ std::vector<Setting<Scene>> make_scene_settings() {
     Setting<S> s = row<S>("", "", "--fit", kCamera, SettingType::Bool, "",
                           "fit every mesh: bounding-box centre at the origin, largest side 1");
     s.set = [](S& sc, const string& text, const Complain& c) {
-      if (trim(text) != "true" && trim(text) != "false") fail(c, "expected 'true' or 'false', got '" + text + "'");
+      if (trim(text) != "true" && trim(text) != "false") fail(c, "expected 'true' or 'false', got " + quote(text));
       if (trim(text) == "true")
         for (SceneMesh& m : sc.meshes) m.fit = true;
     };
@@ -292,7 +292,7 @@ std::vector<Setting<Scene>> make_scene_settings() {
       for (const string& k : split_list(text)) compact += (compact.empty() ? "" : ",") + k;
       if (split_list(text).empty() || !parse_edge_kinds(compact, sc.frame.detect.kinds))
         fail(c, "expected a comma-separated list of " + join(edge_kind_words(), ", ", " or ") +
-                    ", got '" + text + "'");
+                    ", got " + quote(text));
     };
     s.show = [](const S& sc) { return to_string(sc.frame.detect.kinds); };
     t.push_back(std::move(s));
@@ -304,8 +304,8 @@ std::vector<Setting<Scene>> make_scene_settings() {
   t.push_back(number<S>({"output", "id-scale", "--id-scale", kLines},
                         Range{0.0, limits::kMaxIdScale, true, false}, "",
                         "ID reference image resolution ÷ output resolution (more: more accurate "
-                        "visibility, slower); the ID image side ceil(id-scale × max(W, H)) must "
-                        "be at most " + std::to_string(limits::kMaxImageSidePx),
+                        "visibility, slower); the ID image, id-scale × W by id-scale × H, must fit "
+                        "the OpenGL's largest image side (16384 px with Debian 12's OSMesa)",
                         [](auto& s) -> auto& { return s.frame.id_scale; }));
   t.push_back(choice<S>({"", "", "--visibility", kLines}, {"id", "exact"},
                         "id: the ID reference image; exact: object space, the reference of "
@@ -457,7 +457,7 @@ std::vector<Setting<Scene>> make_scene_settings() {
       if (list.empty()) fail(c, "must list at least one of " + join(choices, ", ", ", "));
       for (const string& f : list)
         if (std::find(choices.begin(), choices.end(), f) == choices.end())
-          fail(c, "expected a comma-separated list of " + join(choices, ", ", " or ") + ", got '" + text + "'");
+          fail(c, "expected a comma-separated list of " + join(choices, ", ", " or ") + ", got " + quote(text));
       sc.output.formats = list;
     };
     s.show = [](const S& sc) { return join(sc.output.formats, ",", ","); };
@@ -474,7 +474,7 @@ std::vector<Setting<Scene>> make_scene_settings() {
       if (v.empty()) fail(c, "must not be empty");
       const string ext = lower(v.substr(v.find_last_of('.') == string::npos ? v.size() : v.find_last_of('.')));
       if (ext != ".svg" && ext != ".pdf" && ext != ".png")
-        fail(c, "the file extension must be .svg, .pdf or .png, got '" + v + "'");
+        fail(c, "the file extension must be .svg, .pdf or .png, got " + quote(v));
       sc.output.files.push_back(v);
     };
     s.show = [](const S&) { return string(); };
@@ -537,7 +537,7 @@ std::vector<Setting<KeyRecord>> make_key_settings() {
                               [](auto& k) -> auto& { return k.target; })));
   t.push_back(channel(vec3<K>({"camera-key", "up", "", ""}, true, "", "the up direction (turns as a rotation)",
                               [](auto& k) -> auto& { return k.up; })));
-  t.push_back(channel(number<K>({"camera-key", "fov", "", ""}, Range{0.0, 180.0, true, true}, "degrees",
+  t.push_back(channel(number<K>({"camera-key", "fov", "", ""}, Range{limits::kMinFovDeg, 180.0, false, true}, "degrees",
                                 "vertical field of view", [](auto& k) -> auto& { return k.fov; })));
   t.push_back(key_frame("light-key"));
   t.push_back(channel(vec3<K>({"light-key", "direction", "", ""}, true, "",
@@ -563,9 +563,9 @@ std::vector<Setting<KeyRecord>> make_key_settings() {
                           "the mesh scaled by this about the world origin: one factor, or three");
     s.set = [](K& k, const string& text, const Complain& c) {
       const std::vector<double> v = read_numbers(text, 0, c);
-      if (v.size() != 1 && v.size() != 3) fail(c, "expected 1 or 3 numbers, got '" + text + "'");
+      if (v.size() != 1 && v.size() != 3) fail(c, "expected 1 or 3 numbers, got " + quote(text));
       const glm::dvec3 f = v.size() == 1 ? glm::dvec3(v[0]) : glm::dvec3(v[0], v[1], v[2]);
-      if (!(f.x > 0.0 && f.y > 0.0 && f.z > 0.0)) fail(c, "scale factors must be positive, got '" + text + "'");
+      if (!(f.x > 0.0 && f.y > 0.0 && f.z > 0.0)) fail(c, "scale factors must be positive, got " + quote(text));
       k.scale = f;
     };
     s.show = [](const K&) { return string(); };

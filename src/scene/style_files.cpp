@@ -2,21 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
 #include "core/errors.h"
+#include "core/input_file.h"
 #include "core/limits.h"
 
 namespace inkline {
 namespace {
 
-std::string read_all(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "cannot open the file for reading");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+std::string read_all(const std::string& path, const char* what) {
+  return read_input_file(path, limits::kMaxStyleFileBytes, what);
 }
 
 // Numbers of each line, '#' starting a comment.
@@ -33,8 +29,8 @@ std::vector<std::pair<int, std::vector<double>>> numeric_lines(const std::string
     while (ls >> tok) {
       char* end = nullptr;
       const double x = std::strtod(tok.c_str(), &end);
-      if (*end != '\0' || !std::isfinite(x))
-        throw InputError(path, "'" + tok + "' is not a finite number", no);
+      if (*end != '\0' || !std::isfinite(x))  // (the file's text is not echoed)
+        throw InputError(path, "value " + std::to_string(v.size() + 1) + " is not a finite number", no);
       v.push_back(x);
     }
     if (!v.empty()) out.emplace_back(no, std::move(v));
@@ -46,7 +42,7 @@ std::vector<std::pair<int, std::vector<double>>> numeric_lines(const std::string
 
 std::vector<glm::dvec2> read_wiggle_pattern(const std::string& path) {
   std::vector<glm::dvec2> out;
-  for (const auto& [no, v] : numeric_lines(path, read_all(path))) {
+  for (const auto& [no, v] : numeric_lines(path, read_all(path, "wiggle file"))) {
     if (v.size() > 2) throw InputError(path, "expected 'd' or 'd w' on a line", no);
     const glm::dvec2 p(v[0], v.size() > 1 ? v[1] : 0.0);
     if (std::abs(p.x) > 1.0 || std::abs(p.y) > 1.0)
@@ -58,7 +54,7 @@ std::vector<glm::dvec2> read_wiggle_pattern(const std::string& path) {
 }
 
 std::vector<double> read_texture_profile(const std::string& path) {
-  const std::string text = read_all(path);
+  const std::string text = read_all(path, "texture file");
   std::vector<double> out;
   if (text.size() >= 2 && text[0] == 'P' && (text[1] == '2' || text[1] == '5')) {
     // PGM: header "P2|P5 width height maxval" (with '#' comments), then the samples.

@@ -137,8 +137,21 @@ TEST(options, eye_and_target_and_up_are_checked_together) {
   EXPECT_THROW(apply_settings(parse({"render", "m.off", "--eye", "1,1,1", "--target", "1,1,1"}).render, s), InputError);
   Scene t;
   EXPECT_THROW(apply_settings(parse({"render", "m.off", "--eye", "0,0,5", "--up", "0,0,1"}).render, t), InputError);
-  Scene u;
-  EXPECT_THROW(apply_settings(parse({"render", "m.off", "--size", "4096x4096", "--id-scale", "32"}).render, u), InputError);
+  Scene huge;  // finite, but the view's arithmetic overflows: named by the flags given
+  huge.source = "m.off";
+  try {
+    apply_settings(parse({"render", "m.off", "--eye", "1e200,1e200,1e200", "--up", "1,0,0"}).render, huge);
+    ADD_FAILURE() << "a camera 1e200 from its target was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "camera option '--eye', '--up': the eye and the target are too far apart "
+                                     "(the view's arithmetic overflows)");
+  }
+  for (const char* bad : {"1e-320", "0x10", "0.0009"})
+    EXPECT_THROW(parse({"render", "m.off", "--fov", bad}), InputError) << bad;
+  for (const char* bad : {"1,2,3,", "1,2", "1,2,3,4", ",1,2", "1;2;3"})
+    EXPECT_THROW(parse({"render", "m.off", "--eye", bad}), InputError) << bad;
+  for (const char* bad : {"4294967297x4294967297", "65537x1", "0x512", "512x", "x512", "1e3x1e3", "512x512x1"})
+    EXPECT_THROW(parse({"render", "m.off", "--size", bad}), InputError) << bad;
   Scene v;
   apply_settings(parse({"render", "m.off", "--eye", "0,-5,0"}).render, v);
   EXPECT_TRUE(v.camera_given);  // the camera as given: no automatic framing

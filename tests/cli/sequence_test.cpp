@@ -153,7 +153,7 @@ TEST(sequence, a_failing_frame_stops_the_run_and_keeps_the_frames_before) {
                                 << "</animation>\n</inkline>\n";
   const test::CommandRun r = run_inkline("render s.xml -q -o out/f-####.svg", dir);
   EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_NE(r.output.find("s.xml: frame 3: the camera's eye is at its target"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("s.xml: frame 3: the camera: the eye is at the target"), std::string::npos) << r.output;
   EXPECT_EQ(files_in(dir + "/out"), (std::vector<std::string>{"f-0001.svg", "f-0002.svg"}));
   ASSERT_EQ(run_inkline("render s.xml -q --frames 2 -o alone.svg", dir).code, 0);
   EXPECT_EQ(slurp(dir + "/out/f-0002.svg"), slurp(dir + "/alone.svg"));

@@ -37,6 +37,7 @@ TEST(animated_svg, chromium_shows_each_frame_in_its_turn) {
   SequenceFile seq(dir + "/anim.svg", kFrames, kFps);
   for (int i = 0; i < kFrames; ++i) seq.add(test::ring_frame(i));
   seq.finish();
+  seq.commit();
   std::vector<Image> cairo, chromium;
   for (int k = 0; k < 2; ++k) {
     const Frame f = test::ring_frame(k);

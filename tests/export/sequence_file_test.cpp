@@ -1,6 +1,6 @@
 // SequenceFile: a PDF with a page per frame of write_frame's page size, an SVG with a group
 // per frame shown in its turn; both byte-identical across runs, and nothing at the target
-// until finish() (docs/design.md, "Errors").
+// until commit() (docs/design.md, "Errors").
 #include "export/sequence_file.h"
 
 #include <gtest/gtest.h>
@@ -34,6 +34,7 @@ void write_sequence(const std::string& path, int frames = kFrames, double fps = 
   SequenceFile seq(path, frames, fps);
   for (int i = 0; i < frames; ++i) seq.add(ring_frame(i));
   seq.finish();
+  seq.commit();
 }
 
 // The names in a folder.
@@ -122,7 +123,7 @@ TEST(sequence_file, without_finish_there_is_no_file_and_no_temporary) {
   EXPECT_TRUE(listing(dir + "/sub").empty());
 }
 
-TEST(sequence_file, an_existing_target_is_replaced_only_by_finish) {
+TEST(sequence_file, an_existing_target_is_replaced_only_by_commit) {
   const std::string dir = test::fresh_dir("sequence-replace");
   for (const char* ext : {".pdf", ".svg"}) {
     const std::string path = dir + "/seq" + ext;
@@ -138,6 +139,8 @@ TEST(sequence_file, an_existing_target_is_replaced_only_by_finish) {
     for (int i = 0; i < kFrames; ++i) seq.add(ring_frame(i));
     EXPECT_EQ(slurp(path), before) << ext;
     seq.finish();
+    EXPECT_EQ(slurp(path), before) << ext;  // finished, not yet committed
+    seq.commit();
     EXPECT_NE(slurp(path), before) << ext;
     EXPECT_EQ(seq.path(), path);
   }
@@ -186,9 +189,12 @@ TEST(sequence_file, misuse_is_an_internal_error) {
     }
     seq.add(ring_frame(1));
     EXPECT_THROW(seq.add(ring_frame(2)), InternalError);  // a third of 2
+    EXPECT_THROW(seq.commit(), InternalError);  // not finished
     seq.finish();
     EXPECT_THROW(seq.finish(), InternalError);
     EXPECT_THROW(seq.add(ring_frame(3)), InternalError);
+    seq.commit();
+    EXPECT_THROW(seq.commit(), InternalError);
   }
   EXPECT_EQ(listing(dir), (std::set<std::string>{"b.pdf", "b.svg"}));
 }
@@ -267,6 +273,7 @@ TEST(sequence_file, svg_frame_ids_pad_the_frame_number) {
   seq.add(a);
   seq.add(b);
   seq.finish();
+  seq.commit();
   const std::string svg = slurp(dir + "/seq.svg");
   EXPECT_NE(svg.find("<g id=\"frame-0007\""), std::string::npos);
   EXPECT_NE(svg.find("<g id=\"frame-12345\""), std::string::npos);

@@ -3,17 +3,20 @@
 #include "scene/load_scene.h"
 
 #include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <string>
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
 #include "core/errors.h"
+#include "core/limits.h"
 
 namespace inkline {
 namespace {
@@ -218,6 +221,15 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"zero_up", "<camera up=\"0,0,0\"/>", 3, "attribute 'up'"},
         BadScene{"up_parallel_to_view", "<camera eye=\"0,0,5\" target=\"0,0,0\" up=\"0,0,1\"/>",
                  3, "attribute 'up'"},
+        BadScene{"eye_and_target_overflow", "<camera eye=\"1e308,-1e308,1e308\" target=\"-1e308,1e308,-1e308\"/>",
+                 3, "<camera>: the eye and the target are too far apart"},
+        BadScene{"fov_denormal", "<camera fov=\"1e-320\"/>", 3, "attribute 'fov' of <camera>: must be at least 0.001"},
+        BadScene{"duplicate_attribute", "<camera fov=\"20\" fov=\"40\"/>", 3, "attribute 'fov' is given twice"},
+        BadScene{"nul_reference", "<style name=\"a&#0;b\"/>", 3, "a character reference to NUL (&#0;)"},
+        BadScene{"nul_reference_hex", "<style name=\"a&#x000;b\"/>", 3, "(&#x000;)"},
+        BadScene{"multi_line_text", "<camera/>\nsome\ntext\n", 3, "unexpected text 'some\\ntext'"},
+        BadScene{"long_text", "<camera/>0123456789012345678901234567890123456789-and-more", 3,
+                 "unexpected text '0123456789012345678901234567890123456789…'"},
         BadScene{"near_after_far", "<camera near=\"5\" far=\"1\"/>", 3, "attribute 'far'"},
         BadScene{"fov_on_orthographic", "<camera projection=\"orthographic\" fov=\"30\"/>", 3,
                  "attribute 'fov'"},
@@ -314,6 +326,35 @@ TEST(load_scene, hatch_element) {
     const std::string path = write_scene("<inkline><mesh file=\"m.off\"/>" + xml + "</inkline>");
     EXPECT_NE(scene_error(path).find(what), std::string::npos) << xml << ": " << scene_error(path);
   }
+}
+
+
+// A scene file is read only when it is a regular file within limits::kMaxSceneFileBytes
+// holding at most limits::kMaxSceneElements elements; below that, reading it takes time
+// linear in its size (40 000 transforms: well under a second, once quadratic).
+TEST(load_scene, bounded_files_and_linear_time) {
+  const std::string dir = fs::path(write_scene("")).parent_path().string();
+  const std::string fifo = dir + "/fifo.xml";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_NE(scene_error(fifo).find("not a regular file"), std::string::npos) << scene_error(fifo);
+  EXPECT_NE(scene_error(dir).find("not a regular file"), std::string::npos);
+
+  const std::string sparse = dir + "/sparse.xml";
+  std::ofstream(sparse) << "<inkline>";
+  fs::resize_file(sparse, limits::kMaxSceneFileBytes + 1);
+  EXPECT_NE(scene_error(sparse).find("more than the limit of 16 MiB"), std::string::npos) << scene_error(sparse);
+
+  std::string many = "<inkline>\n";
+  for (size_t i = 0; i <= limits::kMaxSceneElements; ++i) many += "<a/>";
+  EXPECT_NE(scene_error(write_scene(many + "</inkline>\n")).find("more than 1000000 elements"), std::string::npos);
+
+  std::string transforms = "<inkline>\n<mesh file=\"m.off\">\n";
+  for (int i = 0; i < 40000; ++i) transforms += "  <translate v=\"0,0,0.00001\"/>\n";
+  const auto t0 = std::chrono::steady_clock::now();
+  const Scene s = load_scene(write_scene(transforms + "</mesh>\n</inkline>\n"));
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_NEAR(s.meshes.at(0).transform[3][2], 0.4, 1e-9);
+  EXPECT_LT(seconds, 5.0) << "a generous bound; quadratic parsing took minutes under ASan";
 }
 
 }  // namespace

@@ -110,7 +110,7 @@ TEST(settings, element_rows_make_markdown_tables) {
   const std::vector<SettingRow> camera = element_rows("camera");
   const auto fov = std::find_if(camera.begin(), camera.end(), [](const SettingRow& r) { return r.attribute == "`fov`"; });
   ASSERT_NE(fov, camera.end());
-  EXPECT_EQ(fov->type, "number in (0, 180)");
+  EXPECT_EQ(fov->type, "number in [0.001, 180)");
   EXPECT_EQ(fov->default_text, "`35`");
   EXPECT_EQ(element_rows("mesh").front().default_text, "*required*");
   EXPECT_THROW(element_rows("no-such-element"), InternalError);

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "core/errors.h"
+#include "core/limits.h"
 
 using namespace inkline;
 
@@ -42,4 +43,33 @@ TEST(read_texture_profile, text_and_pgm) {
   EXPECT_DOUBLE_EQ(b[0], 1.0);
   EXPECT_DOUBLE_EQ(b[1], 0.2);
   EXPECT_THROW(read_texture_profile(write_tmp("t6.pgm", "P5\n4 1\n255\n")), InputError);
+}
+
+// Only regular files within the size limit are read: a device or FIFO would never end, a
+// sparse file would fill memory. The file's own text is never echoed in a message.
+TEST(style_files, only_bounded_regular_files_are_read) {
+  for (const char* device : {"/dev/zero", "/dev/null", "/tmp"}) {
+    try {
+      read_texture_profile(device);
+      ADD_FAILURE() << device << " was read";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(read_wiggle_pattern(device), InputError) << device;
+  }
+  const std::string big = write_tmp("big.txt", "");
+  std::filesystem::resize_file(big, limits::kMaxStyleFileBytes + 1);  // sparse: no disk used
+  try {
+    read_texture_profile(big);
+    ADD_FAILURE() << "a file over the limit was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("more than the limit of 64 MiB"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(big);
+  try {
+    read_texture_profile(write_tmp("secret.txt", "root:x:0:0:root:/root:/bin/bash\n"));
+    ADD_FAILURE() << "text read as numbers";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).find("root"), std::string::npos) << "echoes the file: " << e.what();
+  }
 }
