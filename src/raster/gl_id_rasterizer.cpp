@@ -55,11 +55,13 @@ struct GlIdRasterizer::Impl {
   size_t n_faces = 0;
   std::vector<glm::uvec2> edge_vertices;  // v0, v1 of each MeshGeometry edge
   std::vector<uint32_t> lines;            // scratch: the feature lines' vertex indices
+  int tile_side = GlIdRasterizer::kTileSidePx;
 };
 
-GlIdRasterizer::GlIdRasterizer(const MeshGeometry& g) : impl_(std::make_unique<Impl>()) {
+GlIdRasterizer::GlIdRasterizer(const MeshGeometry& g, int tile_side_px) : impl_(std::make_unique<Impl>()) {
   shared_gl_context().make_current();
   Impl& m = *impl_;
+  m.tile_side = std::max(1, tile_side_px);
   m.program = std::make_unique<gl::Program>(kVertexShader, kFragmentShader);
   m.mvp_loc = m.program->uniform("mvp");
   m.base_loc = m.program->uniform("base");
@@ -137,46 +139,74 @@ IdImage GlIdRasterizer::render(const Camera& cam, const std::vector<FeatureEdge>
   if (double(m.n_faces) + double(features.size()) + 1.0 > double(std::numeric_limits<uint32_t>::max()))
     throw InputError("scene has too many faces and edges for 32-bit IDs");
 
-  m.fbo.resize(img.width, img.height);
-  m.fbo.bind();
-  gl::set_exact_state();
-  glDisable(GL_LINE_SMOOTH);
-  gl::Framebuffer::clear(glm::vec4(0.0f));
-
+  // Drawn in tiles of at most tile_side px a side through one framebuffer of that size: each
+  // tile keeps the whole image's viewport, shifted by whole pixels, so that every pixel is
+  // rasterised exactly as in one pass; GL memory stays fixed however large the image.
+  const int tile_w = std::min(img.width, m.tile_side), tile_h = std::min(img.height, m.tile_side);
+  m.fbo.resize(tile_w, tile_h);
   const glm::dmat4 mvp = cam.view_projection() * glm::translate(glm::dmat4(1.0), m.origin);
   const glm::mat4 mvp_f(mvp);
-  m.program->use();
-  glUniformMatrix4fv(m.mvp_loc, 1, GL_FALSE, glm::value_ptr(mvp_f));
-  glBindVertexArray(m.vao);
-
-  // Faces, pushed back so that their own edges win the depth test.
-  glDepthFunc(GL_LESS);
-  glEnable(GL_POLYGON_OFFSET_FILL);
-  glPolygonOffset(tol::kFaceOffsetFactor, tol::kFaceOffsetUnits);
-  glUniform1ui(m.base_loc, 1u);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.face_indices);
-  glDrawElements(GL_TRIANGLES, GLsizei(m.n_faces * 3), GL_UNSIGNED_INT, nullptr);
-  glDisable(GL_POLYGON_OFFSET_FILL);
-
-  // Feature edges, 1 px lines.
-  if (!features.empty()) {
-    std::vector<uint32_t>& lines = m.lines;
-    lines.clear();
-    for (const FeatureEdge& f : features) {
-      lines.push_back(m.edge_vertices[f.edge].x);
-      lines.push_back(m.edge_vertices[f.edge].y);
-    }
-    glDepthFunc(GL_LEQUAL);
-    glLineWidth(1.0f);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.edge_indices);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(lines.size() * sizeof(uint32_t)),
-                 lines.data(), GL_STREAM_DRAW);
-    glUniform1ui(m.base_loc, img.n_faces + 1u);
-    glDrawElements(GL_LINES, GLsizei(lines.size()), GL_UNSIGNED_INT, nullptr);
+  std::vector<uint32_t>& lines = m.lines;
+  lines.clear();
+  for (const FeatureEdge& f : features) {
+    lines.push_back(m.edge_vertices[f.edge].x);
+    lines.push_back(m.edge_vertices[f.edge].y);
   }
-  glBindVertexArray(0);
+  if (!lines.empty()) {  // (the element buffer binding belongs to the vertex array)
+    glBindVertexArray(m.vao);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.edge_indices);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(lines.size() * sizeof(uint32_t)), lines.data(),
+                 GL_STREAM_DRAW);
+    glBindVertexArray(0);
+  }
+  auto draw = [&](int x0, int y0) {  // the tile whose lower left is pixel (x0, y0), GL rows
+    m.fbo.bind();
+    glViewport(-x0, -y0, img.width, img.height);
+    gl::set_exact_state();
+    glDisable(GL_LINE_SMOOTH);
+    gl::Framebuffer::clear(glm::vec4(0.0f));
+    m.program->use();
+    glUniformMatrix4fv(m.mvp_loc, 1, GL_FALSE, glm::value_ptr(mvp_f));
+    glBindVertexArray(m.vao);
 
-  img.ids = gl::read_words_top_down(img.width, img.height);
+    // Faces, pushed back so that their own edges win the depth test.
+    glDepthFunc(GL_LESS);
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(tol::kFaceOffsetFactor, tol::kFaceOffsetUnits);
+    glUniform1ui(m.base_loc, 1u);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.face_indices);
+    glDrawElements(GL_TRIANGLES, GLsizei(m.n_faces * 3), GL_UNSIGNED_INT, nullptr);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+
+    // Feature edges, 1 px lines.
+    if (!lines.empty()) {
+      glDepthFunc(GL_LEQUAL);
+      glLineWidth(1.0f);
+      glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.edge_indices);
+      glUniform1ui(m.base_loc, img.n_faces + 1u);
+      glDrawElements(GL_LINES, GLsizei(lines.size()), GL_UNSIGNED_INT, nullptr);
+    }
+    glBindVertexArray(0);
+  };
+
+  if (tile_w == img.width && tile_h == img.height) {  // one tile: read straight into the image
+    draw(0, 0);
+    img.ids = gl::read_words_top_down(img.width, img.height);
+    gl::check("drawing the ID image");
+    return img;
+  }
+  img.ids.assign(size_t(img.width) * size_t(img.height), 0u);
+  std::vector<uint32_t> tile(size_t(tile_w) * size_t(tile_h));
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  for (int y0 = 0; y0 < img.height; y0 += tile_h)
+    for (int x0 = 0; x0 < img.width; x0 += tile_w) {
+      const int w = std::min(tile_w, img.width - x0), h = std::min(tile_h, img.height - y0);
+      draw(x0, y0);
+      glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, tile.data());
+      for (int r = 0; r < h; ++r)  // GL row y0 + r is image row height - 1 - (y0 + r)
+        std::copy_n(tile.begin() + ptrdiff_t(size_t(r) * size_t(w)), w,
+                    img.ids.begin() + ptrdiff_t(size_t(img.height - 1 - (y0 + r)) * size_t(img.width) + size_t(x0)));
+    }
   gl::check("drawing the ID image");
   return img;
 }

@@ -11,9 +11,15 @@ namespace inkline {
 
 class GlIdRasterizer final : public IdRasterizer {
  public:
+  /// Largest side of the tiles an ID image is drawn in [px]: images up to it are drawn in
+  /// one pass, larger ones tile by tile, each pixel exactly as one pass would draw it (GL
+  /// memory: 8 bytes per tile pixel, 128 MiB).
+  static constexpr int kTileSidePx = 4096;
+
   /// Uploads g's faces, keeps its edges' vertex pairs (for the feature lines) and compiles
   /// the shaders; then draws once, so that llvmpipe's start-up cost is paid here.
-  explicit GlIdRasterizer(const MeshGeometry& g);
+  /// tile_side_px: the tiles' largest side (tests draw small images in small tiles).
+  explicit GlIdRasterizer(const MeshGeometry& g, int tile_side_px = kTileSidePx);
   ~GlIdRasterizer() override;
 
   IdImage render(const Camera& cam, const std::vector<FeatureEdge>& features,

@@ -118,3 +118,21 @@ TEST(id_image, ids_above_2_to_the_24_are_exact) {
   std::set<uint32_t> seen(img.ids.begin(), img.ids.end());
   EXPECT_EQ(seen, (std::set<uint32_t>{first, first + 1}));
 }
+
+// An image larger than a tile is drawn tile by tile, every pixel exactly as one pass draws
+// it: the triceratops with its features at 300×200 through 64 px tiles (and tiles of sizes
+// that do not divide the image) equals the image drawn in one pass.
+TEST(id_image, tiles_draw_every_pixel_as_one_pass) {
+  const std::unique_ptr<MeshGeometry> tri = sample_geometry("triceratops");
+  if (!tri) GTEST_SKIP() << "run samples/fetch-meshes.sh";
+  const MeshGeometry& g = *tri;
+  const Camera cam = look_at(g, {2.5, -2.5, 1.8}, glm::dvec3(0.0), 300, 200);
+  const DetectedEdges d = detect_edges(g, cam);
+  const IdImage whole = GlIdRasterizer(g).render(cam, d.features, 1.0);
+  for (int side : {64, 77, 199}) {
+    const IdImage tiled = GlIdRasterizer(g, side).render(cam, d.features, 1.0);
+    ASSERT_EQ(tiled.width, whole.width);
+    ASSERT_EQ(tiled.height, whole.height);
+    EXPECT_TRUE(tiled.ids == whole.ids) << "tiles of " << side << " px";
+  }
+}
