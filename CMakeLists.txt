@@ -8,6 +8,7 @@ endif()
 option(INKLINE_BUILD_TESTS "Build unit tests" ON)
 option(INKLINE_BUILD_BENCHMARKS "Build Google Benchmark programs" ON)
 option(INKLINE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(INKLINE_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; the fuzz preset)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -26,6 +27,16 @@ if(INKLINE_SANITIZE)
   # its base records in place, which the vptr check reports although it is by design.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
+endif()
+if(INKLINE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "inkline: the fuzz targets need clang: cmake --preset fuzz")
+  endif()
+  # Everything instrumented for coverage and checked by the sanitizers; the targets add
+  # libFuzzer's main (tests/fuzz/CMakeLists.txt).
+  add_compile_options(-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize=vptr
+                      -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
 endif()
 
@@ -56,4 +67,7 @@ set_target_properties(inkline PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY
 if(INKLINE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(INKLINE_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -5,6 +5,10 @@
 #   ./setup.sh test   install what is missing (and the test-only packages), build Release and
 #                     Debug (ASan + UBSan), run the whole test suite through CTest on both
 #   ./setup.sh build  install what is missing and build Release only
+#   ./setup.sh fuzz [SECONDS]
+#                     install clang, build the libFuzzer targets of tests/fuzz (ASan + UBSan)
+#                     and run each for SECONDS (default 60) from its seed corpus; fails on
+#                     any crash, sanitizer report, hang (10 s an input) or input past 512 MB
 # Idempotent: packages already installed, meshes already unpacked and builds up to date
 # are left alone.
 set -euo pipefail
@@ -16,6 +20,8 @@ PACKAGES=(build-essential cmake ninja-build pkg-config
 # Only the tests use these: chromium plays the animated SVG of a sequence, poppler-utils'
 # pdfinfo counts a sequence PDF's pages.
 TEST_PACKAGES=(chromium poppler-utils)
+# The fuzz targets are built with clang and run with libFuzzer (part of the test command).
+FUZZ_PACKAGES=(clang-14 libclang-rt-14-dev)
 
 install_packages() {  # install_packages PACKAGE...: those not installed yet
   local missing=()
@@ -38,17 +44,43 @@ build() {  # build PRESET [TARGET]: everything, or only TARGET
   cmake --build --preset "$1" -j "$(nproc)" ${2:+--target "$2"}
 }
 
+fuzz() {  # fuzz SECONDS: every target of tests/fuzz, one after the other
+  build fuzz
+  local seconds="$1" failed=0
+  mkdir -p build/fuzz/corpus build/fuzz/artifacts
+  for target in build/fuzz/fuzz/fuzz_*; do
+    local name="${target##*/fuzz_}" work="build/fuzz/corpus/${target##*/fuzz_}"
+    mkdir -p "$work"
+    echo "inkline: fuzzing $name for ${seconds} s"
+    # New inputs go to the work corpus (build/); the seeds in the repository stay as they are.
+    if ! ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+        "$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=512 -print_final_stats=1 \
+        -artifact_prefix="build/fuzz/artifacts/$name-" "$work" "tests/fuzz/corpus/$name" \
+        > "build/fuzz/$name.log" 2>&1; then
+      echo "inkline: fuzz_$name found a problem: build/fuzz/$name.log, input in build/fuzz/artifacts/" >&2
+      tail -n 30 "build/fuzz/$name.log" >&2
+      failed=1
+    fi
+    grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "build/fuzz/$name.log" | tr '\n' ' ' | sed 's/^/  /'
+    echo
+  done
+  return "$failed"
+}
+
 cmd="${1:-demo}"
 case "$cmd" in
   demo|test|build) ;;
-  *) echo "usage: ./setup.sh [demo|test|build]" >&2; exit 2 ;;
+  fuzz)
+    seconds="${2:-60}"
+    case "$seconds" in ''|*[!0-9]*) echo "usage: ./setup.sh fuzz [SECONDS]" >&2; exit 2 ;; esac ;;
+  *) echo "usage: ./setup.sh [demo|test|build|fuzz [SECONDS]]" >&2; exit 2 ;;
 esac
 
-if [ "$cmd" = test ]; then
-  install_packages "${PACKAGES[@]}" "${TEST_PACKAGES[@]}"
-else
-  install_packages "${PACKAGES[@]}"
-fi
+case "$cmd" in
+  test) install_packages "${PACKAGES[@]}" "${TEST_PACKAGES[@]}" "${FUZZ_PACKAGES[@]}" ;;
+  fuzz) install_packages "${PACKAGES[@]}" "${FUZZ_PACKAGES[@]}" ;;
+  *) install_packages "${PACKAGES[@]}" ;;
+esac
 bash samples/fetch-meshes.sh
 case "$cmd" in
   demo)
@@ -60,5 +92,8 @@ case "$cmd" in
     build release
     ctest --preset release -j "$(nproc)"
     build debug
-    ctest --preset debug -j "$(nproc)" ;;
+    ctest --preset debug -j "$(nproc)"
+    fuzz 60 ;;
+  fuzz)
+    fuzz "$seconds" ;;
 esac

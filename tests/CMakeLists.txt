@@ -3,7 +3,7 @@ include(GoogleTest)
 
 # One test program for the whole tree; its sources mirror src/ and export/.
 file(GLOB_RECURSE INKLINE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(FILTER INKLINE_TEST_SOURCES EXCLUDE REGEX "/tests/bench/")
+list(FILTER INKLINE_TEST_SOURCES EXCLUDE REGEX "/tests/(bench|fuzz)/")
 add_executable(inkline_tests ${INKLINE_TEST_SOURCES})
 target_include_directories(inkline_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(inkline_tests PRIVATE inkline_cli GTest::gtest_main

@@ -466,8 +466,11 @@ const ElementTable<Scene> kSceneElements = {
 /// The scene file's text, checked before it is parsed: within the size and element limits
 /// (so that the parse is bounded too) and without character references to NUL ("&#0;",
 /// which XML forbids and which would cut a value short).
-SourceText read_source(const std::string& path) {
-  SourceText src(path, read_input_file(path, limits::kMaxSceneFileBytes, "scene file"));
+SourceText checked_source(const std::string& path, std::string text) {
+  if (text.size() > limits::kMaxSceneFileBytes)
+    throw InputError(path, "the scene file holds " + std::to_string(text.size()) + " bytes, more than the limit of " +
+                               std::to_string(limits::kMaxSceneFileBytes >> 20) + " MiB");
+  SourceText src(path, std::move(text));
   const std::string& t = src.text;
   if (size_t(std::count(t.begin(), t.end(), '<')) > limits::kMaxSceneElements)
     throw InputError(path, "more than " + std::to_string(limits::kMaxSceneElements) +
@@ -505,7 +508,11 @@ pugi::xml_node root_element(const SourceText& src, const pugi::xml_document& doc
 }  // namespace
 
 Scene load_scene(const std::string& path) {
-  const SourceText src = read_source(path);
+  return parse_scene(path, read_input_file(path, limits::kMaxSceneFileBytes, "scene file"));
+}
+
+Scene parse_scene(const std::string& path, std::string text) {
+  const SourceText src = checked_source(path, std::move(text));
 
   // Without parse_eol, offsets stay those of the file text ("\r\n" is not folded).
   pugi::xml_document doc;

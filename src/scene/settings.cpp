@@ -219,7 +219,7 @@ std::vector<Setting<Scene>> make_scene_settings() {
        {std::tuple{"eye", "--eye", "camera position", &Camera::eye},
         std::tuple{"target", "--target", "point looked at; must differ from the eye", &Camera::target}}) {
     Setting<S> s = vec3<S>({"camera", attr, flag, kCamera}, false, "world units", help,
-                           [field](auto& sc) -> auto& { return sc.camera.*field; });
+                           [f = field](auto& sc) -> auto& { return sc.camera.*f; });
     auto set = s.set;
     s.set = [set](S& sc, const string& text, const Complain& c) { set(sc, text, c), sc.camera_given = true; };
     t.push_back(std::move(s));

@@ -348,6 +348,17 @@ TEST(load_scene, bounded_files_and_linear_time) {
   for (size_t i = 0; i <= limits::kMaxSceneElements; ++i) many += "<a/>";
   EXPECT_NE(scene_error(write_scene(many + "</inkline>\n")).find("more than 1000000 elements"), std::string::npos);
 
+  // Entities are not expanded: a "billion laughs" stays a few bytes.
+  std::string bomb = "<?xml version=\"1.0\"?>\n<!DOCTYPE inkline [\n<!ENTITY a0 \"ha\">\n";
+  for (int i = 1; i < 10; ++i) {
+    bomb += "<!ENTITY a" + std::to_string(i) + " \"";
+    for (int k = 0; k < 10; ++k) bomb += "&a" + std::to_string(i - 1) + ";";
+    bomb += "\">\n";
+  }
+  const Scene laughs = load_scene(write_scene(bomb + "]>\n<inkline>\n<mesh file=\"m.off\"/>\n<style name=\"&a9;\"/>\n</inkline>\n"));
+  ASSERT_EQ(laughs.styles.size(), 1u);
+  EXPECT_EQ(laughs.styles.begin()->first, "&a9;");
+
   std::string transforms = "<inkline>\n<mesh file=\"m.off\">\n";
   for (int i = 0; i < 40000; ++i) transforms += "  <translate v=\"0,0,0.00001\"/>\n";
   const auto t0 = std::chrono::steady_clock::now();

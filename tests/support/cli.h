@@ -16,4 +16,15 @@ CommandRun run_shell(const std::string& command);
 /// Runs `inkline ARGS` in the folder cwd; output is stdout and stderr together.
 CommandRun run_inkline(const std::string& args, const std::string& cwd);
 
+/// A run with what it cost, for the bounds the hostile-input tests assert.
+struct MeasuredRun : CommandRun {
+  double seconds = 0.0;      // wall-clock time
+  long max_rss_kb = 0;       // peak resident memory [KiB]
+  bool killed_late = false;  // still running after kill_after_s, and killed
+};
+
+/// Runs `inkline ARGS` (split by the shell) in cwd, as run_inkline does, and measures it;
+/// a run past kill_after_s seconds is killed (a hang must not hang the suite).
+MeasuredRun run_inkline_measured(const std::string& args, const std::string& cwd, double kill_after_s);
+
 }  // namespace inkline::test
