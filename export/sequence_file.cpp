@@ -51,6 +51,10 @@ class Output {
     file_ = nullptr;
     if (error_ != 0) fail();
   }
+  /// Throws the first failed write's error, if there was one (Cairo says only "write error").
+  void check() const {
+    if (error_ != 0) fail();
+  }
 
  private:
   [[noreturn]] void fail() const { throw InputError(target_, std::string("cannot write: ") + std::strerror(error_)); }
@@ -87,16 +91,19 @@ class PdfWriter final : public Writer {
       surface_ = cairo_pdf_surface_create_for_stream(write_to_output, &out_, frame.width, frame.height);
       set_pdf_metadata(surface_);
     }
+    out_.check();
     check_cairo(cairo_surface_status(surface_), path_);
     cairo_t* cr = cairo_create(surface_);
     draw_frame(cr, frame);
     cairo_show_page(cr);
     const cairo_status_t st = cairo_status(cr);
     cairo_destroy(cr);
+    out_.check();
     check_cairo(st, path_);
   }
   void finish() override {
     cairo_surface_finish(surface_);
+    out_.check();
     check_cairo(cairo_surface_status(surface_), path_);
   }
 

@@ -1,7 +1,9 @@
 // inkline's command line: parse options, call the library, turn errors into one clear
-// message and an exit code (2 bad input, 1 internal failure).
+// message and an exit code: 2 for bad input, 3 for an internal failure (a bug, or memory
+// running out), 1 only for `inkline diff`'s "the drawings differ".
 #include <filesystem>
 #include <iostream>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -63,8 +65,11 @@ int main(int argc, char** argv) {
   } catch (const InputError& e) {
     std::cerr << "inkline: " << e.what() << '\n';
     return 2;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "inkline: out of memory\n";
+    return 3;
   } catch (const std::exception& e) {
-    std::cerr << "inkline: internal error: " << e.what() << '\n';
-    return 1;
+    std::cerr << "inkline: internal error (a bug in inkline; please report it): " << e.what() << '\n';
+    return 3;
   }
 }

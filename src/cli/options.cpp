@@ -25,7 +25,7 @@ Usage:
   inkline --help | --version
 
 Documentation: docs/pipeline.md, docs/scene-format.md. Exit codes: 0 success,
-2 bad input or options, 1 internal failure.
+1 the drawings differ (diff), 2 bad input or options, 3 internal failure (a bug) or out of memory.
 )";
 
 namespace {

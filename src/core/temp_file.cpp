@@ -127,11 +127,17 @@ OutputFiles::~OutputFiles() {
 void OutputFiles::add(const std::string& path, const std::string& bytes) {
   for (std::string& f : make_parent_folders(path)) created_folders_.push_back(std::move(f));
   files_.push_back(std::make_unique<TempFile>(path));
-  std::ofstream out(files_.back()->path(), std::ios::binary | std::ios::trunc);
-  if (!out) throw InputError(path, std::string("cannot write: ") + std::strerror(errno));
-  out << bytes;
-  out.close();
-  if (!out) throw InputError(path, errno == ENOSPC ? "cannot write: no space left on the device" : "cannot write: write failed");
+  // Plain write(2), so that the error is the system's own ("No space left on device").
+  const int fd = ::open(files_.back()->path().c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
+  if (fd < 0) throw InputError(path, std::string("cannot write: ") + std::strerror(errno));
+  int error = 0;
+  for (size_t done = 0; done < bytes.size() && error == 0;) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n > 0) done += size_t(n);
+    else if (n < 0 && errno != EINTR) error = errno;
+  }
+  if (::close(fd) != 0 && error == 0) error = errno;
+  if (error != 0) throw InputError(path, std::string("cannot write: ") + std::strerror(error));
 }
 
 std::vector<std::string> OutputFiles::commit() {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -148,3 +149,24 @@ INSTANTIATE_TEST_SUITE_P(
     [](const testing::TestParamInfo<Hostile>& i) { return std::string(i.param.name); });
 
 }  // namespace
+
+// A full disk: the message says so, and nothing is left (a tmpfs of 16 KiB; needs root to
+// mount it, as CI has).
+TEST(HostileOutput, a_full_disk_says_no_space_left_and_leaves_nothing) {
+  if (!fs::exists(INKLINE_SOURCE_DIR "/samples/meshes/triceratops.off")) GTEST_SKIP() << "run samples/fetch-meshes.sh";
+  const std::string dir = inkline::test::fresh_dir("hostile-full-disk");
+  const std::string small = dir + "/small";
+  fs::create_directories(small);
+  if (geteuid() != 0 || inkline::test::run_shell("mount -t tmpfs -o size=16k tmpfs '" + small + "' 2>&1").code != 0)
+    GTEST_SKIP() << "cannot mount a small tmpfs here (not root?)";
+  const std::string triceratops = INKLINE_SOURCE_DIR "/samples/meshes/triceratops.off";  // 35 kB of SVG
+  for (const char* out : {"small/a.svg", "small/a.png", "small/a.pdf"}) {
+    const inkline::test::MeasuredRun r =
+        inkline::test::run_inkline_measured("render '" + triceratops + "' --hatch -o " + out, dir, 60.0);
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(r.output.find(std::string(out) + ": cannot write: No space left on device"), std::string::npos) << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+    EXPECT_TRUE(fs::is_empty(small)) << out;
+  }
+  inkline::test::run_shell("umount '" + small + "'");
+}
