@@ -88,6 +88,9 @@ int render_still(const RenderArgs& args, const Scene& scene, const PreparedScene
   stats.counts = result.stats.counts;
   stats.add_count("faces_dropped.degenerate", double(prepared.degenerate_faces));
   stats.add_count("faces_dropped.non_manifold", double(prepared.non_manifold_faces));
+  stats.add_count("faces_dropped.bad_index", double(prepared.bad_index_faces));
+  stats.add_count("faces_dropped.too_few_corners", double(prepared.too_few_corners_faces));
+  stats.add_count("faces_dropped.repeated_vertex", double(prepared.repeated_vertex_faces));
   if (!args.stats_path.empty()) {
     write_text_file(args.stats_path, stats_json({stats}));
     written.push_back(args.stats_path);

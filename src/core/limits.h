@@ -1,6 +1,8 @@
 #pragma once
 // Limits on what inkline accepts, named once. Input beyond them is refused with a message
 // (bad input, exit 2) rather than allowed to exhaust memory or time.
+#include <cstddef>
+#include <cstdint>
 
 namespace inkline::limits {
 
@@ -14,5 +16,35 @@ constexpr int kMaxFrameNumber = 9999999;
 constexpr double kMaxFps = 1000.0;
 /// Largest side of a PGM texture profile [px] (docs/styles.md).
 constexpr long kMaxTextureSidePx = 65536;
+
+// ---------------------------------------------------------------------------------------
+// Mesh files (src/scene/read_*.cpp). Each message that one of these stops gives its value.
+
+/// Largest mesh file read [bytes]: 4 GiB holds a binary STL of kMaxMeshFaces triangles
+/// (84 + 50 bytes each: 3.4 GB). A larger file is refused before any of it is read.
+constexpr uint64_t kMaxMeshFileBytes = uint64_t(1) << 32;
+/// Longest line of a text mesh file (OFF, OBJ, ASCII PLY, ASCII STL) [bytes, without the line
+/// break]. 1 MiB holds an OBJ face of 50 000 "v/vt/vn" corners; the reader's line buffer
+/// never grows past it, whatever the file (one line of 4 GB of NUL bytes included).
+constexpr size_t kMaxMeshLineBytes = size_t(1) << 20;
+/// Most vertices, and most faces (triangles, after polygons are fanned), of one mesh. 2^26:
+/// OpenMesh's handles are int and a triangle mesh has about 3 halfedges per face, so the
+/// counts stay far below 2^31, as do the ID image's 32-bit IDs (faces + feature edges); a
+/// mesh this large takes about 13 GB in memory (~200 bytes per triangle with OpenMesh).
+constexpr size_t kMaxMeshVertices = size_t(1) << 26;
+constexpr size_t kMaxMeshFaces = size_t(1) << 26;
+/// Most triangles one vertex may be a corner of. OpenMesh's add_face looks for a vertex's
+/// edges by walking around it, so a face costs up to the faces already at its corners, and
+/// faces that meet only at one vertex cost their count squared (40 000 of them: 29 s). This
+/// bound keeps building the mesh linear in its faces: at it, 1 000 000 faces in clusters of
+/// 1 000 load in 17 s, against 1 s for 1 000 000 ordinary ones. Real meshes stay far below
+/// it (the sample meshes: at most 12; fan-triangulated discs and cone tips: hundreds).
+constexpr size_t kMaxFacesPerVertex = 1024;
+/// Largest magnitude of a mesh coordinate [the file's units]. Coordinates are kept in
+/// single precision, as OpenMesh's readers kept them (so the largest finite one is
+/// FLT_MAX = 3.4e38 anyway), and below 1e38 every squared distance between two points
+/// (at most 3 (2e38)^2 = 1.2e77) and every product of two of them stays inside double's
+/// range (1.8e308): fitting, framing and the normals never overflow.
+constexpr double kMaxMeshCoordinate = 1e38;
 
 }  // namespace inkline::limits

@@ -90,6 +90,9 @@ PreparedScene prepare_scene(const Scene& scene) {
     out.faces_in_files += loaded.report.faces_in_file;
     out.degenerate_faces += loaded.report.degenerate_faces;
     out.non_manifold_faces += loaded.report.non_manifold_faces;
+    out.bad_index_faces += loaded.report.bad_index_faces;
+    out.too_few_corners_faces += loaded.report.too_few_corners_faces;
+    out.repeated_vertex_faces += loaded.report.repeated_vertex_faces;
     const glm::dmat4 to_world = sm.fit ? sm.transform * fit_transform(loaded.mesh) : sm.transform;
     append_geometry(out.geometry, loaded.mesh, to_world, uint32_t(i));
   }

@@ -13,6 +13,9 @@ struct PreparedScene {
   size_t faces_in_files = 0;      // after triangulation, all meshes
   size_t degenerate_faces = 0;    // dropped entirely
   size_t non_manifold_faces = 0;  // kept as occluders, their edges not classified
+  size_t bad_index_faces = 0;        // naming a vertex the file does not have: dropped
+  size_t too_few_corners_faces = 0;  // 0, 1 or 2 corners: dropped
+  size_t repeated_vertex_faces = 0;  // naming a vertex twice: dropped
   double load_ms = 0.0;
 };
 

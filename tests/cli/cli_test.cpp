@@ -89,7 +89,8 @@ TEST(cli, issue_command_writes_svg_pdf_png_and_stats) {
                           "\"visibility\"", "\"export\"", "\"total\"", "\"faces\": 5660",
                           "\"edges\": 8490", "\"silhouette_edges\": 771", "\"border_edges\": 0",
                           "\"crease_edges\": 117", "\"edges_in_L\"", "\"segments\"",
-                          "\"faces_dropped\": {\"degenerate\": 0, \"non_manifold\": 0}"})
+                          "\"faces_dropped\": {\"degenerate\": 0, \"non_manifold\": 0, \"bad_index\": 0, "
+                          "\"too_few_corners\": 0, \"repeated_vertex\": 0}"})
     EXPECT_NE(json.find(key), std::string::npos) << key << " in " << json;
 }
 
@@ -170,6 +171,23 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"bad_format", "", "", "x.off -o out.bmp", "out.bmp"},
         BadCase{"bad_option", "", "", "x.off --fov 200 -o out.svg", "--fov"}),
     [](const testing::TestParamInfo<BadCase>& i) { return std::string(i.param.name); });
+
+// Faces the loader drops are counted by reason under counts.faces_dropped.
+TEST(cli, stats_count_the_faces_dropped) {
+  const std::string dir = inkline::test::fresh_dir("cli-dropped");
+  write(dir + "/m.off",
+        "OFF\n5 8 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n2 2 2\n"
+        "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n"  // a tetrahedron
+        "3 0 1 9\n3 0 -1 2\n2 0 1\n3 4 4 0\n");
+  const CliRun r = run("render m.off --visibility exact -q -o m.svg --stats m.json", dir);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(r.output, "") << "nothing of OpenMesh's on the terminal";
+  const std::string json = slurp(dir + "/m.json");
+  EXPECT_NE(json.find("\"faces_dropped\": {\"degenerate\": 0, \"non_manifold\": 0, \"bad_index\": 2, "
+                      "\"too_few_corners\": 1, \"repeated_vertex\": 1}"),
+            std::string::npos)
+      << json;
+}
 
 // The output folder cannot be made (its parent is a file): exit 2, message names the path,
 // and no other output (e.g. a second -o target) is left half-done.

@@ -81,6 +81,9 @@ TEST_P(SampleMesh, loads_with_known_counts) {
   EXPECT_EQ(m.report.faces_in_file, k.faces);
   EXPECT_EQ(m.report.degenerate_faces, 0u);
   EXPECT_EQ(m.report.non_manifold_faces, 0u);
+  EXPECT_EQ(m.report.bad_index_faces, 0u);
+  EXPECT_EQ(m.report.too_few_corners_faces, 0u);
+  EXPECT_EQ(m.report.repeated_vertex_faces, 0u);
 }
 
 // Measured with this loader; the border counts agree with docs/design.md. The closed genus-0
@@ -246,8 +249,16 @@ TEST(load_mesh, truncated_off_is_an_error) {
 }
 
 TEST(load_mesh, off_truncated_in_vertices_is_an_error) {
-  const std::string path = write_file("cutv.off", "COFF 4 4 0\n0 0 0\n1 0 0\n");
-  const std::string msg = load_error(path);
+  // Too short for its counts: refused before anything is read or allocated.
+  std::string path = write_file("cutv.off", "COFF 4 4 0\n0 0 0\n1 0 0\n");
+  std::string msg = load_error(path);
+  EXPECT_NE(msg.find("cutv.off:1: truncated OFF: header says 4 vertices and 4 faces, at least 32 "
+                     "bytes, and only 12 follow"),
+            std::string::npos)
+      << msg;
+  // Long enough (a comment), but the vertices stop.
+  path = write_file("cutv.off", "OFF 4 1 0\n0 0 0\n1 0 0\n# a comment to fill the file up\n");
+  msg = load_error(path);
   EXPECT_NE(msg.find("truncated OFF: header says 4 vertices, file has 2"), std::string::npos)
       << msg;
 }
