@@ -92,6 +92,9 @@ int render_still(const RenderArgs& args, const Scene& scene, const PreparedScene
   stats.counts = result.stats.counts;
   stats.add_count("faces_dropped.degenerate", double(prepared.degenerate_faces));
   stats.add_count("faces_dropped.non_manifold", double(prepared.non_manifold_faces));
+  stats.add_count("faces_dropped.bad_index", double(prepared.bad_index_faces));
+  stats.add_count("faces_dropped.too_few_corners", double(prepared.too_few_corners_faces));
+  stats.add_count("faces_dropped.repeated_vertex", double(prepared.repeated_vertex_faces));
   if (!args.stats_path.empty()) files.add(args.stats_path, stats_json({stats}));
   const std::vector<std::string> written = files.commit();
   if (!args.quiet)
