@@ -1,466 +1,202 @@
+// inkline diff's measures (export/svg_diff.h). Both drawings are scaled by one power of two
+// (exact) so that every coordinate is below 1 in magnitude: no length, difference or square
+// overflows, whatever the coordinates (1e300 px included). Segments present in both drawings
+// are matched exactly; the others are measured against the segment index of the other
+// drawing: the share within the match distance exactly (intervals, not samples), the
+// Hausdorff distance by halving each segment only where a bound says the largest distance may
+// still be more than one floor step above the largest found.
 #include "export/svg_diff.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
-#include <cstdlib>
-#include <cstring>
-#include <limits>
-#include <map>
 #include <sstream>
-
-#include <pugixml.hpp>
+#include <string>
 
 #include "core/errors.h"
-#include "core/math.h"
+#include "core/limits.h"
 #include "core/tolerances.h"
+#include "export/svg_diff_index.h"
 
 namespace inkline {
 namespace {
 
-using Affine = glm::dmat3;  // 2D affine transform, column-major, acting on (x, y, 1)
+using namespace diff_detail;
 using Polylines = std::vector<std::vector<glm::dvec2>>;
 
-glm::dvec2 apply(const Affine& m, glm::dvec2 p) { return glm::dvec2(m * glm::dvec3(p, 1.0)); }
+// Beyond every distance between points of the scaled drawings, (-1, 1)²: larger match
+// distances and steps are held at this (so that they stay finite).
+constexpr double kBeyondDrawing = 8.0;
 
-Affine matrix(double a, double b, double c, double d, double e, double f) {
-  return Affine(glm::dvec3(a, b, 0), glm::dvec3(c, d, 0), glm::dvec3(e, f, 1));
+// The scaled drawings: coordinates times 2^-exponent.
+struct Scale {
+  int exponent = 0;
+  glm::dvec2 in(glm::dvec2 p) const { return {std::ldexp(p.x, -exponent), std::ldexp(p.y, -exponent)}; }
+  double in(double px) const { return std::min(std::ldexp(px, -exponent), kBeyondDrawing); }
+  double out(double v) const { return std::ldexp(v, exponent); }
+};
+
+std::vector<Seg> segments(const Polylines& lines, const Scale& scale) {
+  size_t n = 0;
+  for (const auto& l : lines) n += std::max<size_t>(l.size(), 2) - 1;
+  std::vector<Seg> segs;
+  segs.reserve(n);
+  for (const auto& l : lines) {
+    if (l.size() == 1) segs.push_back(make_seg(scale.in(l[0]), scale.in(l[0])));
+    for (size_t i = 0; i + 1 < l.size(); ++i) segs.push_back(make_seg(scale.in(l[i]), scale.in(l[i + 1])));
+  }
+  return segs;
 }
 
-struct Reader {
-  std::string source;
-  SvgReadOptions opt;
-  std::map<std::string, pugi::xml_node> ids;
-  SvgGeometry out;
-  int use_depth = 0;
+// The largest distance found so far from one drawing to the other (both ways), how many
+// points were measured, and what is good enough: a point whose search finds a segment within
+// a slack of the largest found is not searched further, since it cannot raise the largest by
+// more than the promised accuracy. The slack is tol::kDiffHausdorffRel of the largest, at least
+// `least` (half of tol::kDiffFloorStepPx, or the rounding floor), at most half a step. The
+// largest is raised only by nearest distances, so it never exceeds the truth. The last point
+// measured is remembered: neighbouring segments share an end.
+struct Farthest {
+  double step;   // the floor step (scaled)
+  double least;  // the least slack (scaled)
+  double dist = 0.0;
+  size_t samples = 0;
+  glm::dvec2 last_point{NAN};
+  SegmentIndex::Hit last_hit{INFINITY, 0};  // a segment of the drawing measured against
 
-  [[noreturn]] void fail(const std::string& what) const { throw InputError(source, what); }
-
-  // Numbers in a list ("1,2 3-4.5.5e1"): strtod does the SVG number grammar.
-  std::vector<double> numbers(const char* s) const {
-    std::vector<double> v;
-    while (*s) {
-      while (*s && (std::isspace(uint8_t(*s)) || *s == ',')) ++s;
-      if (!*s) break;
-      char* end = nullptr;
-      const double x = std::strtod(s, &end);
-      if (end == s) fail(std::string("bad number in '") + s + "'");
-      if (!std::isfinite(x)) fail("non-finite number in the drawing");
-      v.push_back(x);
-      s = end;
-    }
-    return v;
+  void restart() {  // before measuring against another drawing
+    last_point = glm::dvec2(NAN);
+    last_hit = {INFINITY, 0};
   }
 
-  Affine transform_of(pugi::xml_node n) const {
-    Affine m(1.0);
-    const char* s = n.attribute("transform").value();
-    while (*s) {
-      while (*s && (std::isspace(uint8_t(*s)) || *s == ',')) ++s;
-      if (!*s) break;
-      const char* open = std::strchr(s, '(');
-      const char* close = open ? std::strchr(open, ')') : nullptr;
-      if (!close) fail(std::string("bad transform '") + n.attribute("transform").value() + "'");
-      std::string name(s, open);
-      while (!name.empty() && std::isspace(uint8_t(name.back()))) name.pop_back();
-      const std::vector<double> a = numbers(std::string(open + 1, close).c_str());
-      auto need = [&](size_t lo, size_t hi) {
-        if (a.size() < lo || a.size() > hi) fail("transform '" + name + "' has the wrong number of values");
-      };
-      Affine t(1.0);
-      if (name == "matrix") {
-        need(6, 6);
-        t = matrix(a[0], a[1], a[2], a[3], a[4], a[5]);
-      } else if (name == "translate") {
-        need(1, 2);
-        t = matrix(1, 0, 0, 1, a[0], a.size() > 1 ? a[1] : 0.0);
-      } else if (name == "scale") {
-        need(1, 2);
-        t = matrix(a[0], 0, 0, a.size() > 1 ? a[1] : a[0], 0, 0);
-      } else if (name == "rotate") {
-        if (a.size() != 1 && a.size() != 3) fail("transform 'rotate' has the wrong number of values");
-        const double c = std::cos(radians(a[0])), sn = std::sin(radians(a[0]));
-        t = matrix(c, sn, -sn, c, 0, 0);
-        if (a.size() == 3) t = matrix(1, 0, 0, 1, a[1], a[2]) * t * matrix(1, 0, 0, 1, -a[1], -a[2]);
-      } else if (name == "skewX") {
-        need(1, 1);
-        t = matrix(1, 0, std::tan(radians(a[0])), 1, 0, 0);
-      } else if (name == "skewY") {
-        need(1, 1);
-        t = matrix(1, std::tan(radians(a[0])), 0, 1, 0, 0);
-      } else {
-        fail("unknown transform '" + name + "'");
-      }
-      m = m * t;
-      s = close + 1;
-    }
-    return m;
-  }
-
-  void add(std::vector<glm::dvec2> line, const Affine& m) {
-    if (line.empty()) return;
-    for (auto& p : line) {
-      p = apply(m, p);
-      if (!std::isfinite(p.x) || !std::isfinite(p.y)) fail("non-finite coordinate in the drawing");
-    }
-    out.points += line.size();
-    out.polylines.push_back(std::move(line));
-  }
-
-  // Flattens a cubic Bézier by recursive subdivision until flat within the tolerance.
-  void cubic(std::vector<glm::dvec2>& line, glm::dvec2 p0, glm::dvec2 p1, glm::dvec2 p2,
-             glm::dvec2 p3, int depth = 0) {
-    const glm::dvec2 d = p3 - p0;
-    const double len = glm::length(d);
-    auto dist = [&](glm::dvec2 p) {
-      return len > 0 ? std::abs(d.x * (p.y - p0.y) - d.y * (p.x - p0.x)) / len : glm::length(p - p0);
-    };
-    if (depth >= tol::kDiffMaxFlattenDepth || std::max(dist(p1), dist(p2)) <= opt.flatten_tol_px) {
-      line.push_back(p3);
-      return;
-    }
-    const glm::dvec2 a = (p0 + p1) * 0.5, b = (p1 + p2) * 0.5, c = (p2 + p3) * 0.5;
-    const glm::dvec2 ab = (a + b) * 0.5, bc = (b + c) * 0.5, m = (ab + bc) * 0.5;
-    cubic(line, p0, a, ab, m, depth + 1);
-    cubic(line, m, bc, c, p3, depth + 1);
-  }
-
-  void path(const char* d, const Affine& m) {
-    std::vector<glm::dvec2> line;
-    glm::dvec2 cur(0.0), start(0.0), last_ctrl(0.0);
-    char cmd = 0, prev = 0;
-    auto flush = [&] {
-      if (line.size() >= 2) add(std::move(line), m);
-      line.clear();
-    };
-    const char* s = d;
-    auto skip = [&] {
-      while (*s && (std::isspace(uint8_t(*s)) || *s == ',')) ++s;
-    };
-    auto num = [&]() {
-      skip();
-      char* end = nullptr;
-      const double x = std::strtod(s, &end);
-      if (end == s) fail(std::string("bad path data near '") + std::string(s).substr(0, 20) + "'");
-      if (!std::isfinite(x)) fail("non-finite number in path data");
-      s = end;
-      return x;
-    };
-    for (;;) {
-      skip();
-      if (!*s) break;
-      if (std::isalpha(uint8_t(*s))) {
-        cmd = *s++;
-      } else if (cmd == 0) {
-        fail("path data does not start with a command");
-      } else if (cmd == 'M') {
-        cmd = 'L';  // implicit lineto after moveto
-      } else if (cmd == 'm') {
-        cmd = 'l';
-      } else if (cmd == 'Z' || cmd == 'z') {
-        fail("numbers after a closepath command in path data");
-      }
-      const bool rel = std::islower(uint8_t(cmd));
-      const glm::dvec2 o = rel ? cur : glm::dvec2(0.0);
-      switch (std::toupper(uint8_t(cmd))) {
-        case 'M': {
-          flush();
-          const double x = num(), y = num();
-          cur = start = o + glm::dvec2(x, y);
-          line.push_back(cur);
-          break;
-        }
-        case 'L': {
-          const double x = num(), y = num();
-          if (line.empty()) line.push_back(cur);
-          cur = o + glm::dvec2(x, y);
-          line.push_back(cur);
-          break;
-        }
-        case 'H': {
-          const double x = num();
-          if (line.empty()) line.push_back(cur);
-          cur.x = (rel ? cur.x : 0.0) + x;
-          line.push_back(cur);
-          break;
-        }
-        case 'V': {
-          const double y = num();
-          if (line.empty()) line.push_back(cur);
-          cur.y = (rel ? cur.y : 0.0) + y;
-          line.push_back(cur);
-          break;
-        }
-        case 'C': case 'S': case 'Q': case 'T': {
-          const char up = char(std::toupper(uint8_t(cmd)));
-          const char pu = char(std::toupper(uint8_t(prev)));
-          glm::dvec2 c1, c2, p;
-          if (line.empty()) line.push_back(cur);
-          if (up == 'C') {
-            c1 = o + glm::dvec2(num(), 0); c1.y = o.y + num();
-            c2 = o + glm::dvec2(num(), 0); c2.y = o.y + num();
-            p = o + glm::dvec2(num(), 0); p.y = o.y + num();
-            cubic(line, cur, c1, c2, p);
-            last_ctrl = c2;
-          } else if (up == 'S') {
-            c1 = (pu == 'C' || pu == 'S') ? 2.0 * cur - last_ctrl : cur;
-            c2 = o + glm::dvec2(num(), 0); c2.y = o.y + num();
-            p = o + glm::dvec2(num(), 0); p.y = o.y + num();
-            cubic(line, cur, c1, c2, p);
-            last_ctrl = c2;
-          } else {
-            glm::dvec2 q;
-            if (up == 'Q') {
-              q = o + glm::dvec2(num(), 0); q.y = o.y + num();
-            } else {
-              q = (pu == 'Q' || pu == 'T') ? 2.0 * cur - last_ctrl : cur;
-            }
-            p = o + glm::dvec2(num(), 0); p.y = o.y + num();
-            cubic(line, cur, cur + (q - cur) * (2.0 / 3.0), p + (q - p) * (2.0 / 3.0), p);
-            last_ctrl = q;
-          }
-          cur = p;
-          break;
-        }
-        case 'Z': {
-          if (!line.empty()) {
-            line.push_back(start);
-            flush();
-          }
-          cur = start;
-          break;
-        }
-        case 'A':
-          fail("elliptical arc commands (A/a) in path data are not supported");
-        default:
-          fail(std::string("unknown path command '") + cmd + "'");
-      }
-      prev = cmd;
-    }
-    flush();
-  }
-
-  std::vector<glm::dvec2> point_list(const char* s) const {
-    const std::vector<double> v = numbers(s);
-    if (v.size() % 2) fail("odd number of coordinates in a points list");
-    std::vector<glm::dvec2> p;
-    for (size_t i = 0; i + 1 < v.size(); i += 2) p.emplace_back(v[i], v[i + 1]);
-    return p;
-  }
-
-  double attr(pugi::xml_node n, const char* name) const {
-    const char* s = n.attribute(name).value();
-    if (!*s) return 0.0;
-    char* end = nullptr;
-    const double x = std::strtod(s, &end);
-    if (end == s || !std::isfinite(x)) fail(std::string("bad value of '") + name + "'");
-    return x;
-  }
-
-  static bool is_definition(const std::string& name) {
-    return name == "defs" || name == "symbol" || name == "clipPath" || name == "mask" ||
-           name == "pattern" || name == "marker" || name == "metadata" || name == "title" ||
-           name == "desc" || name == "style";
-  }
-
-  void element(pugi::xml_node n, const Affine& parent, bool via_use = false) {
-    if (n.type() != pugi::node_element) return;
-    const std::string name = n.name();
-    if (!via_use && is_definition(name)) return;
-    const Affine m = parent * transform_of(n);
-    if (name == "path") {
-      ++out.paths;
-      path(n.attribute("d").value(), m);
-    } else if (name == "polyline" || name == "polygon") {
-      ++out.paths;
-      std::vector<glm::dvec2> p = point_list(n.attribute("points").value());
-      if (name == "polygon" && !p.empty()) p.push_back(p.front());
-      if (p.size() >= 2) add(std::move(p), m);
-    } else if (name == "line") {
-      ++out.paths;
-      add({{attr(n, "x1"), attr(n, "y1")}, {attr(n, "x2"), attr(n, "y2")}}, m);
-    } else if (name == "rect") {
-      ++out.paths;
-      const double x = attr(n, "x"), y = attr(n, "y"), w = attr(n, "width"), h = attr(n, "height");
-      add({{x, y}, {x + w, y}, {x + w, y + h}, {x, y + h}, {x, y}}, m);
-    } else if (name == "use") {
-      std::string ref = n.attribute("xlink:href").value();
-      if (ref.empty()) ref = n.attribute("href").value();
-      if (ref.size() < 2 || ref[0] != '#') fail("<use> without a local reference");
-      auto it = ids.find(ref.substr(1));
-      if (it == ids.end()) fail("<use> of unknown id '" + ref + "'");
-      if (++use_depth > 32) fail("<use> references nest too deep (a cycle?)");
-      const Affine mu = m * matrix(1, 0, 0, 1, attr(n, "x"), attr(n, "y"));
-      const std::string target = it->second.name();
-      if (target == "symbol" || target == "g")
-        for (pugi::xml_node c : it->second.children()) element(c, mu * transform_of(it->second), false);
-      else
-        element(it->second, mu, true);
-      --use_depth;
-    } else {  // svg, g, a, switch, … : containers
-      for (pugi::xml_node c : n.children()) element(c, m);
-    }
+  // Near segments h0, h1 (or the last hit when none) are tried first.
+  SegmentIndex::Hit measure(const SegmentIndex& to, glm::dvec2 p, const SegmentIndex::Hit* h0 = nullptr,
+                            const SegmentIndex::Hit* h1 = nullptr) {
+    if (p == last_point) return last_hit;
+    const double enough = dist + std::min(step / 2, std::max(dist * tol::kDiffHausdorffRel, least));
+    const SegmentIndex::Hit h = h0 ? to.nearest(p, enough, {h0->seg, h1->seg}) : to.nearest(p, enough, {last_hit.seg});
+    ++samples;
+    if (h.exact) dist = std::max(dist, h.dist);
+    last_point = p;
+    last_hit = h;
+    return h;
   }
 };
 
-SvgGeometry parse(const pugi::xml_document& doc, const std::string& source, const SvgReadOptions& opt) {
-  Reader r{source, opt, {}, {}, 0};
-  const pugi::xml_node root = doc.document_element();
-  if (std::string(root.name()) != "svg") throw InputError(source, "not an SVG file (no <svg> root)");
-  for (pugi::xpath_node x : doc.select_nodes("//*[@id]"))
-    r.ids.emplace(x.node().attribute("id").value(), x.node());
-  r.element(root, Affine(1.0));
-  return r.out;
+// Raises far.dist to within far.step of the largest distance from s to `to`, given the nearest
+// segments h0, h1 found at its ends. The distance to one segment is convex along s, so on a
+// span it is at most the larger of its values at the span's ends, for the nearest segments
+// found there (and for `whole`, within r of all of s); and it moves at most as fast as the
+// point (so at most the mean of the ends plus half the span). Spans whose bound is within
+// `step` of the largest found are done, the others halved. The ends' values are at most half a
+// step above the largest found, so a span shorter than `step` is always done: at most
+// 2 length / step + 2 points per segment.
+void farthest_along(const Seg& s, double len, SegmentIndex::Hit h0, SegmentIndex::Hit h1, int64_t whole,
+                    const SegmentIndex& to, Farthest& far) {
+  auto at = [&](double t) { return t == 1.0 ? s.b : s.a + (s.b - s.a) * t; };
+  auto bound = [&](uint32_t k, glm::dvec2 p, glm::dvec2 q) {
+    return std::max(distance(p, to.seg(k)), distance(q, to.seg(k)));
+  };
+  struct Span {
+    double t0, t1;
+    SegmentIndex::Hit h0, h1;
+  };
+  std::vector<Span> spans{{0.0, 1.0, h0, h1}};
+  while (!spans.empty()) {
+    const Span sp = spans.back();
+    spans.pop_back();
+    const glm::dvec2 p0 = at(sp.t0), p1 = at(sp.t1);
+    double u = (sp.h0.dist + sp.h1.dist + (sp.t1 - sp.t0) * len) / 2;
+    u = std::min({u, bound(sp.h0.seg, p0, p1), bound(sp.h1.seg, p0, p1)});
+    if (whole >= 0) u = std::min(u, bound(uint32_t(whole), p0, p1));
+    if (u <= far.dist + far.step) continue;
+    const double tm = (sp.t0 + sp.t1) / 2;
+    const SegmentIndex::Hit hm = far.measure(to, at(tm), &sp.h0, &sp.h1);
+    spans.push_back({tm, sp.t1, hm, sp.h1});
+    spans.push_back({sp.t0, tm, sp.h0, hm});
+  }
 }
 
-// Segments of B in a uniform grid, for nearest-distance queries.
-struct SegmentGrid {
-  std::vector<std::pair<glm::dvec2, glm::dvec2>> segs;
-  glm::dvec2 lo{0.0};
-  double cell = 1.0;
-  int gx = 1, gy = 1;
-  std::vector<std::vector<uint32_t>> cells;
+struct Shares {
+  double within = 0.0, total = 0.0;  // scaled lengths
+};
 
-  explicit SegmentGrid(const Polylines& lines, double min_cell) {
-    glm::dvec2 hi(-INFINITY);
-    lo = glm::dvec2(INFINITY);
-    for (const auto& l : lines)
-      for (size_t i = 0; i < l.size(); ++i) {
-        lo = glm::min(lo, l[i]);
-        hi = glm::max(hi, l[i]);
-        if (i + 1 < l.size()) segs.emplace_back(l[i], l[i + 1]);
-        else if (l.size() == 1) segs.emplace_back(l[i], l[i]);
-      }
-    if (segs.empty()) return;
-    const glm::dvec2 size = hi - lo;
-    const double area = std::max(size.x, tol::kDiffMinExtentPx) * std::max(size.y, tol::kDiffMinExtentPx);
-    cell = std::max({min_cell, std::sqrt(area / double(segs.size())), std::max(size.x, size.y) / 2048.0});
-    gx = std::max(1, int(std::ceil(size.x / cell)) + 1);
-    gy = std::max(1, int(std::ceil(size.y / cell)) + 1);
-    cells.resize(size_t(gx) * gy);
-    for (uint32_t k = 0; k < segs.size(); ++k) insert(k);
-  }
+// The work allowed to the queries of both indexes (limits::kMaxDiffTestsPerSegment).
+struct Budget {
+  const SegmentIndex &a, &b;
+  uint64_t tests = limits::kDiffTestsBase + limits::kMaxDiffTestsPerSegment * (a.size() + b.size());
 
-  int cx(double x) const { return std::clamp(int(std::floor((x - lo.x) / cell)), 0, gx - 1); }
-  int cy(double y) const { return std::clamp(int(std::floor((y - lo.y) / cell)), 0, gy - 1); }
-
-  // Every cell the segment passes through, row by row.
-  void insert(uint32_t k) {
-    const glm::dvec2 a = segs[k].first, b = segs[k].second;
-    const int y0 = cy(std::min(a.y, b.y)), y1 = cy(std::max(a.y, b.y));
-    for (int y = y0; y <= y1; ++y) {
-      double xa = std::min(a.x, b.x), xb = std::max(a.x, b.x);
-      if (a.y != b.y) {
-        const double ylo = std::max(std::min(a.y, b.y), lo.y + y * cell);
-        const double yhi = std::min(std::max(a.y, b.y), lo.y + (y + 1) * cell);
-        const double ua = (ylo - a.y) / (b.y - a.y), ub = (yhi - a.y) / (b.y - a.y);
-        xa = std::min(a.x + (b.x - a.x) * ua, a.x + (b.x - a.x) * ub);
-        xb = std::max(a.x + (b.x - a.x) * ua, a.x + (b.x - a.x) * ub);
-      }
-      for (int x = cx(xa); x <= cx(xb); ++x) cells[size_t(y) * gx + x].push_back(k);
-    }
-  }
-
-  static double dist(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b) { return distance_to_segment(p, a, b); }
-
-  // Distance from p to the nearest segment (inf when there are none): rings of cells
-  // around p's cell until the ring is farther than the best found.
-  double nearest(glm::dvec2 p) const {
-    if (segs.empty()) return INFINITY;
-    const int px = int(std::floor((p.x - lo.x) / cell)), py = int(std::floor((p.y - lo.y) / cell));
-    // Distance from p to the grid box: rings closer than that are empty.
-    const double ox = std::max({0.0, lo.x - p.x, p.x - (lo.x + gx * cell)});
-    const double oy = std::max({0.0, lo.y - p.y, p.y - (lo.y + gy * cell)});
-    const int r_min = std::max(0, int(std::floor(std::max(ox, oy) / cell)) - 1);
-    const int r_max = std::max({gx, gy, std::abs(px) + gx, std::abs(py) + gy});
-    double best = INFINITY;
-    for (int r = r_min; r <= r_max; ++r) {
-      if ((r - 1) * cell > best) break;
-      auto visit = [&](int x, int y) {
-        for (uint32_t k : cells[size_t(y) * gx + x])
-          best = std::min(best, dist(p, segs[k].first, segs[k].second));
-      };
-      for (int y = std::max(0, py - r); y <= std::min(gy - 1, py + r); ++y) {
-        if (y == py - r || y == py + r) {  // top and bottom rows of the ring: every cell
-          for (int x = std::max(0, px - r); x <= std::min(gx - 1, px + r); ++x) visit(x, y);
-        } else {  // the other rows: the two side cells
-          if (px - r >= 0 && px - r < gx) visit(px - r, y);
-          if (px + r >= 0 && px + r < gx) visit(px + r, y);
-        }
-      }
-    }
-    return best;
+  void check() const {
+    if (a.tests() + b.tests() > tests)
+      throw InputError("inkline diff: the drawings overlap too densely to compare (more than " +
+                       std::to_string(tests) + " segment tests, " +
+                       std::to_string(limits::kMaxDiffTestsPerSegment) + " per segment)");
   }
 };
 
-double length_of(const Polylines& lines) {
-  double L = 0;
+// The length of `from` within r of `to`, and the Hausdorff distance from `from` to `to` into far.
+Shares directed(const SegmentIndex& from, const SegmentIndex& to, double r, const Budget& budget, Farthest& far) {
+  Shares sh;
+  far.restart();
+  for (uint32_t k = 0; k < from.size(); ++k) {  // in tree order, so that the last hit is near
+    budget.check();
+    const Seg& s = from.seg(k);
+    const double len = glm::length(s.b - s.a), weighted = len * from.count(k);
+    sh.total += weighted;
+    if (to.size() == 0) continue;
+    if (to.contains(s)) {  // the same segment: all of it at distance 0
+      sh.within += weighted;
+      continue;
+    }
+    const SegmentIndex::Hit h0 = far.measure(to, s.a);
+    if (len == 0.0) continue;
+    const SegmentIndex::Hit h1 = far.measure(to, s.b);
+    // The segments nearest to the ends usually cover all of s: no need to look for others.
+    auto whole = [&](uint32_t j) {
+      const glm::dvec2 iv = within_interval(s, to.seg(j), r);
+      return iv.x <= 0.0 && iv.y >= 1.0;
+    };
+    SegmentIndex::Coverage c{1.0, whole(h0.seg) ? int64_t(h0.seg) : whole(h1.seg) ? int64_t(h1.seg) : -1};
+    if (c.whole < 0) c = to.cover(s, r);
+    sh.within += c.share == 1.0 ? weighted : weighted * c.share;  // exactly the length when all within
+    farthest_along(s, len, h0, h1, c.whole, to, far);
+  }
+  return sh;
+}
+
+double largest_coordinate(const Polylines& lines) {
+  double m = 0.0;
   for (const auto& l : lines)
-    for (size_t i = 0; i + 1 < l.size(); ++i) L += glm::length(l[i + 1] - l[i]);
-  return L;
-}
-
-// Share of `from`'s length within tol of `to`, and the largest distance of `from` to `to`.
-std::pair<double, double> directed(const Polylines& from, const SegmentGrid& to, const DiffOptions& opt) {
-  // tol 0 asks for the same geometry: within the rounding of the distance itself.
-  const double match = opt.tol_px > 0.0 ? opt.tol_px : tol::kDiffSamePx;
-  const double step = std::max(tol::kDiffMinStepPx,
-                               opt.tol_px > 0.0 ? std::min(opt.max_sample_step_px, opt.tol_px / 4.0)
-                                                : opt.max_sample_step_px);
-  double total = 0, within = 0, worst = 0;
-  for (const auto& l : from) {
-    if (l.size() == 1) worst = std::max(worst, to.nearest(l[0]));
-    for (size_t i = 0; i + 1 < l.size(); ++i) {
-      const glm::dvec2 a = l[i], b = l[i + 1];
-      const double len = glm::length(b - a);
-      worst = std::max({worst, to.nearest(a), to.nearest(b)});
-      if (len == 0) continue;
-      const int n = std::max(1, int(std::ceil(len / step)));
-      int matched = 0;
-      for (int k = 0; k < n; ++k) {
-        const double d = to.nearest(a + (b - a) * ((k + 0.5) / n));
-        worst = std::max(worst, d);
-        if (d <= match) ++matched;
-      }
-      within += matched == n ? len : len * matched / n;  // exact when all match
-      total += len;
+    for (glm::dvec2 p : l) {
+      if (!std::isfinite(p.x) || !std::isfinite(p.y)) throw InputError("inkline diff: a non-finite coordinate");
+      m = std::max({m, std::abs(p.x), std::abs(p.y)});
     }
-  }
-  return {total > 0 ? within / total : 1.0, worst};
+  return m;
 }
 
 }  // namespace
 
-SvgGeometry parse_svg_geometry(const std::string& text, const std::string& source,
-                               const SvgReadOptions& opt) {
-  pugi::xml_document doc;
-  const pugi::xml_parse_result res = doc.load_string(text.c_str());
-  if (!res) throw InputError(source, std::string("not readable as XML: ") + res.description());
-  return parse(doc, source, opt);
-}
-
-SvgGeometry read_svg_geometry(const std::string& path, const SvgReadOptions& opt) {
-  pugi::xml_document doc;
-  const pugi::xml_parse_result res = doc.load_file(path.c_str());
-  if (res.status == pugi::status_file_not_found || res.status == pugi::status_io_error)
-    throw InputError(path, "cannot read the file");
-  if (!res) throw InputError(path, std::string("not readable as XML: ") + res.description());
-  return parse(doc, path, opt);
-}
-
 DiffResult diff_polylines(const Polylines& a, const Polylines& b, const DiffOptions& opt) {
   DiffResult r;
-  const double min_cell = std::max(opt.tol_px, tol::kDiffMinStepPx);
-  const SegmentGrid ga(a, min_cell), gb(b, min_cell);
-  r.length_a = length_of(a);
-  r.length_b = length_of(b);
-  const auto [p, ha] = directed(a, gb, opt);
-  const auto [q, hb] = directed(b, ga, opt);
-  r.precision = p;
-  r.recall = q;
-  r.f1 = p + q > 0 ? 2 * p * q / (p + q) : 0.0;
-  r.hausdorff = std::max(ha, hb);
-  if (a.empty() != b.empty()) r.hausdorff = INFINITY;
+  const double largest = std::max(largest_coordinate(a), largest_coordinate(b));
+  Scale scale;
+  std::frexp(largest, &scale.exponent);  // largest · 2^-exponent in [0.5, 1)
+  const double floor_px = std::max(tol::kDiffSamePx, tol::kDiffSameRel * largest);
+  r.tol_used_px = opt.tol_px > floor_px ? opt.tol_px : floor_px;
+  r.tol_clamped = opt.tol_px > 0.0 && opt.tol_px < floor_px;
+  const double match = scale.in(r.tol_used_px);
+  const double step = scale.in(std::max(tol::kDiffFloorStepPx, tol::kDiffFloorStepRel * largest));
+
+  const SegmentIndex ia(segments(a, scale)), ib(segments(b, scale));
+  const Budget budget{ia, ib};
+  Farthest far{step, scale.in(std::max(tol::kDiffFloorStepPx / 2, floor_px))};
+  const Shares p = directed(ia, ib, match, budget, far);
+  const Shares q = directed(ib, ia, match, budget, far);
+  r.precision = p.total > 0 ? p.within / p.total : 1.0;
+  r.recall = q.total > 0 ? q.within / q.total : 1.0;
+  r.f1 = r.precision + r.recall > 0 ? 2 * r.precision * r.recall / (r.precision + r.recall) : 0.0;
+  r.hausdorff = a.empty() != b.empty() ? INFINITY : scale.out(far.dist);
+  r.samples = far.samples;
+  r.length_a = scale.out(p.total);
+  r.length_b = scale.out(q.total);
   r.paths_a = a.size();
   r.paths_b = b.size();
   for (const auto& l : a) r.points_a += l.size();
@@ -490,18 +226,23 @@ std::string diff_json(const DiffResult& r, const DiffOptions& opt) {
   std::ostringstream o;
   o << "{\"precision\": " << num(r.precision) << ", \"recall\": " << num(r.recall)
     << ", \"f1\": " << num(r.f1) << ", \"hausdorff_px\": " << num(r.hausdorff)
-    << ", \"tol_px\": " << num(opt.tol_px) << ", \"min\": " << num(opt.min_score)
+    << ", \"tol_px\": " << num(opt.tol_px) << ", \"tol_used_px\": " << num(r.tol_used_px)
+    << ", \"tol_clamped\": " << (r.tol_clamped ? "true" : "false") << ", \"min\": " << num(opt.min_score)
     << ", \"pass\": " << (r.pass ? "true" : "false") << ", \"length_a_px\": " << num(r.length_a)
     << ", \"length_b_px\": " << num(r.length_b) << ", \"paths_a\": " << r.paths_a
     << ", \"paths_b\": " << r.paths_b << ", \"points_a\": " << r.points_a
-    << ", \"points_b\": " << r.points_b << "}\n";
+    << ", \"points_b\": " << r.points_b << ", \"samples\": " << r.samples << "}\n";
   return o.str();
 }
 
 std::string diff_text(const DiffResult& r, const DiffOptions& opt) {
   std::ostringstream o;
-  o << "precision " << num(r.precision) << " (share of A within " << num(opt.tol_px) << " px of B)\n"
-    << "recall    " << num(r.recall) << " (share of B within " << num(opt.tol_px) << " px of A)\n"
+  const std::string tol = num(r.tol_clamped ? r.tol_used_px : opt.tol_px);
+  if (r.tol_clamped)
+    o << "note      --tol " << num(opt.tol_px) << " px is below the floor " << num(r.tol_used_px)
+      << " px (the rounding of these coordinates): " << num(r.tol_used_px) << " px used\n";
+  o << "precision " << num(r.precision) << " (share of A within " << tol << " px of B)\n"
+    << "recall    " << num(r.recall) << " (share of B within " << tol << " px of A)\n"
     << "hausdorff " << (std::isfinite(r.hausdorff) ? num(r.hausdorff) + " px" : "inf") << "\n"
     << "paths     " << r.paths_a << " / " << r.paths_b << ", points " << r.points_a << " / "
     << r.points_b << "\n"

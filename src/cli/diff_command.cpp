@@ -3,27 +3,59 @@
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "cli/options.h"
 #include "core/errors.h"
+#include "core/limits.h"
+#include "core/tolerances.h"
 #include "export/svg_diff.h"
 
 namespace inkline {
 
-const char* const kDiffHelp = R"(Usage: inkline diff A.svg B.svg [--tol PX] [--min R] [--json]
+namespace {
 
-Compares two vector drawings (paths, polylines, polygons, lines, rects, <use>, group
-transforms; curves flattened). Prints precision (share of A's length within PX of B),
-recall (share of B's length within PX of A), the symmetric Hausdorff distance, and path
-and point counts.
-  --tol PX   match distance in px (default 1); 0: the same geometry (within 1e-9 px)
-  --min R    pass when precision and recall are both at least R (default 0.999)
-  --json     print the figures as one JSON object
-Exit codes: 0 the drawings match, 1 they do not, 2 unreadable input or bad options.
-)";
+// The help, its figures from the named limits and tolerances.
+std::string diff_help() {
+  auto n = [](auto v) { return std::to_string(v); };
+  auto g = [](double v) {
+    std::ostringstream o;
+    o << v;
+    return o.str();
+  };
+  auto pow2 = [](double v) { return "2^" + std::to_string(std::ilogb(v)); };
+  return "Usage: inkline diff A.svg B.svg [--tol PX] [--min R] [--json]\n\n"
+         "Compares two vector drawings (paths, polylines, polygons, lines, rects, <use>, group\n"
+         "transforms; curves flattened to " + g(SvgReadOptions{}.flatten_tol_px) +
+         " px). Prints precision (share of A's length within PX\n"
+         "of B) and recall (share of B's length within PX of A), both exact, the symmetric\n"
+         "Hausdorff distance (at most one floor step, " + g(tol::kDiffFloorStepPx) + " px or " +
+         pow2(tol::kDiffFloorStepRel) + " of the largest\n"
+         "|coordinate|, below the truth), and path and point counts.\n"
+         "  --tol PX   match distance in px (default " + g(DiffOptions{}.tol_px) +
+         "); 0: the same geometry, within the floor\n"
+         "             (" + g(tol::kDiffSamePx) + " px or " + pow2(tol::kDiffSameRel) +
+         " of the largest |coordinate|: their rounding).\n"
+         "             A PX below the floor is raised to it, with a note (JSON: tol_used_px).\n"
+         "  --min R    pass when precision and recall are both at least R (default " +
+         g(DiffOptions{}.min_score) + ")\n"
+         "  --json     print the figures as one JSON object\n"
+         "Refused as bad input (exit 2): control characters (&#0; too), arcs, non-finite numbers,\n"
+         "nesting deeper than " + n(limits::kMaxSvgNestingDepth) + " levels, <use> chains longer than " +
+         n(limits::kMaxSvgUseDepth) + ", more than " + n(limits::kMaxSvgElements) +
+         "\nelements after <use> expansion or " + n(limits::kMaxSvgPoints) + " points after flattening, and pairs\n"
+         "overlapping too densely to compare exactly (over " + n(limits::kMaxDiffTestsPerSegment) +
+         " tests per segment).\n"
+         "Exit codes: 0 the drawings match, 1 they do not, 2 unreadable input or bad options.\n";
+}
 
+const std::string kDiffHelpText = diff_help();
+
+}  // namespace
+
+const char* const kDiffHelp = kDiffHelpText.c_str();
 
 int diff_command(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
@@ -56,7 +88,15 @@ int diff_command(int argc, char** argv) {
   if (files.size() != 2) throw InputError("inkline diff: expected two SVG files (see inkline diff --help)");
   const SvgGeometry a = read_svg_geometry(files[0]);
   const SvgGeometry b = read_svg_geometry(files[1]);
-  const DiffResult r = diff_geometry(a, b, opt);
+  DiffResult r;
+  try {
+    r = diff_geometry(a, b, opt);
+  } catch (const InputError& e) {  // too dense a pair: name both files
+    std::string what = e.what();
+    const std::string prefix = "inkline diff: ";
+    if (what.rfind(prefix, 0) == 0) what.erase(0, prefix.size());
+    throw InputError(files[0] + ", " + files[1], what);
+  }
   std::cout << (json ? diff_json(r, opt) : diff_text(r, opt));
   return r.pass ? 0 : 1;
 }

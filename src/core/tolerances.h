@@ -171,14 +171,38 @@ constexpr double kSimilarityRel = 1e-12;  // [1]
 // inkline diff.
 
 /// `inkline diff --tol 0` asks for the same geometry: points match when within this of the
-/// other drawing, the rounding of the distance computation (the same segment sampled and
-/// measured back is this close, not exactly 0).
+/// other drawing, the rounding of the distance computation (the same segment split in two and
+/// measured back is this close, not exactly 0). Segments present in both drawings are
+/// recognised exactly, whatever their coordinates.
 constexpr double kDiffSamePx = 1e-9;  // [px]
-/// SVG curves are split at most this many times when flattened (2^depth chords per curve).
-constexpr int kDiffMaxFlattenDepth = 16;  // [levels]
-/// The smallest sampling step, grid cell and box side the diff works with, so that a zero
-/// tolerance or a drawing of zero extent never divides by zero.
-constexpr double kDiffMinStepPx = 1e-6;  // [px]
-constexpr double kDiffMinExtentPx = 1e-9;  // [px]
+/// ... or within this fraction of the drawing's largest |coordinate| when that is more: doubles
+/// near X are 2^-52 X apart and a distance computed from them is off by a few such steps, so a
+/// smaller match distance cannot be told from rounding (at 1e300 px, 1 px is not representable).
+/// 2^-44 leaves 256 steps. A --tol below max(kDiffSamePx, this × largest |coordinate|), the
+/// diff's floor, is raised to it and the output says so.
+constexpr double kDiffSameRel = 0x1p-44;  // [1]
+/// The floor step of the Hausdorff distance: it is found within one step below the truth (never
+/// above), and the distance to the other drawing is measured at most 2 length / step + 2 times
+/// per segment, whatever --tol (precision and recall are exact, not sampled). The step is the
+/// larger of kDiffFloorStepPx and kDiffFloorStepRel × the largest |coordinate|, so that a 10^8
+/// px segment costs at most 2^21 measurements, and steps stay far above the coordinates' rounding.
+constexpr double kDiffFloorStepPx = 1.0 / 64.0;  // [px]
+constexpr double kDiffFloorStepRel = 0x1p-20;    // [1]
+/// The search for the segment nearest to a point stops at one within this fraction of the
+/// largest distance found so far, or within half of kDiffFloorStepPx (or the floor of
+/// kDiffSameRel) when more, but never more than half the floor step: the guarantee above holds,
+/// the Hausdorff distance comes out within max(0.1 %, 1/128 px) in practice (a 0.5 px shift of
+/// a 10^8 px line reads 0.5, not 0), and most searches end at the first segment tried.
+constexpr double kDiffHausdorffRel = 0x1p-10;  // [1]
+/// SVG curves are flattened until each chord is within flatten_tol_px of its piece of curve, or
+/// within this fraction of the curve's extent (its control points' bounding box) when that is
+/// more, or within kDiffSameRel × its largest |coordinate| (its rounding): a curve 10^7 px wide
+/// is still flattened to 0.01 px, a wilder one to 1e-9 of its size in at most ~2^16 chords.
+constexpr double kDiffFlattenRel = 0x1p-30;  // [1]
+/// Curves are halved at most this many times when flattened. Each halving cuts the control
+/// points' distance to the chord about fourfold, so kDiffFlattenRel is met after about 16
+/// levels (measured over 24 000 random, cusped, closed and chord-line cubics from 10^-3 to
+/// 10^300 px: 16 at most, 50 000 chords): this depth is never reached, it bounds the loop.
+constexpr int kDiffMaxFlattenDepth = 20;  // [levels]
 
 }  // namespace inkline::tol
