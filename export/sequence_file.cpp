@@ -281,6 +281,12 @@ void SequenceFile::finish() {
   impl_->out.close();
 }
 
+TempFile& SequenceFile::finished_file() {
+  if (!finished_ || committed_) throw InternalError(path_ + ": finished_file() before finish() or after commit()");
+  committed_ = true;  // whoever takes it commits it
+  return impl_->tmp;
+}
+
 void SequenceFile::commit() {
   if (!finished_ || committed_) throw InternalError(path_ + ": commit() before finish() or twice");
   committed_ = true;

@@ -14,11 +14,13 @@
 
 namespace inkline {
 
+class TempFile;
+
 /// One file holding a whole sequence of frames: a PDF with one page per frame, or an SVG
 /// that plays the frames in turn, looping (inkline's --animate). Written to a temporary file
 /// as the frames come, completed by finish() and renamed onto the target by commit(): it
-/// appears whole or not at all (and together with the other files of a run, whose commits
-/// follow every finish()).
+/// appears whole or not at all (or, through finished_file(), together with the other files
+/// of a run).
 class SequenceFile {
  public:
   /// path's extension picks the format (case-insensitive): .pdf (a page per frame) or .svg
@@ -48,6 +50,9 @@ class SequenceFile {
   /// Renames the finished file onto the target (InputError naming it when it cannot);
   /// before finish() it is an InternalError.
   void commit();
+  /// The finished file under its temporary name, for committing it together with other
+  /// files (OutputFiles::add); before finish() it is an InternalError.
+  TempFile& finished_file();
 
   const std::string& path() const { return path_; }  // the target
 

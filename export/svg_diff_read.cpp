@@ -12,6 +12,7 @@
 #include <pugixml.hpp>
 
 #include "core/errors.h"
+#include "core/input_file.h"
 #include "core/limits.h"
 #include "core/math.h"
 #include "core/tolerances.h"
@@ -22,9 +23,6 @@ namespace {
 
 using Affine = glm::dmat3;  // 2D affine transform, column-major, acting on (x, y, 1)
 
-/// Most characters of the input a message quotes.
-constexpr size_t kExcerptChars = 24;
-
 glm::dvec2 apply(const Affine& m, glm::dvec2 p) { return glm::dvec2(m * glm::dvec3(p, 1.0)); }
 
 Affine matrix(double a, double b, double c, double d, double e, double f) {
@@ -33,22 +31,6 @@ Affine matrix(double a, double b, double c, double d, double e, double f) {
 
 // One line of printable ASCII: at most `max` characters of s, other bytes as \xHH, "..." when
 // cut, so that a message never spans lines nor echoes the file.
-std::string excerpt(std::string_view s, size_t max = kExcerptChars) {
-  std::string out;
-  for (size_t i = 0; i < s.size() && i < max; ++i) {
-    const auto c = uint8_t(s[i]);
-    if (c >= 0x20 && c < 0x7f && c != '\\') {
-      out += char(c);
-    } else {
-      char hex[8];
-      std::snprintf(hex, sizeof hex, "\\x%02X", unsigned(c));
-      out += hex;
-    }
-  }
-  if (s.size() > max) out += "...";
-  return out;
-}
-
 bool is_wsp(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
 
@@ -137,7 +119,7 @@ struct CharacterCheck {
         const bool dec = d >= '0' && d <= '9';
         const bool hx = hex && ((d >= 'a' && d <= 'f') || (d >= 'A' && d <= 'F'));
         if (!dec && !hx) break;
-        if (ref.size() < kExcerptChars) ref += char(d);
+        if (ref.size() < kQuotedChars) ref += char(d);
         const uint64_t digit = dec ? d - '0' : (d | 0x20) - 'a' + 10;
         v = std::min<uint64_t>(v * (hex ? 16 : 10) + digit, 0x110000);  // saturates past Unicode
       }
@@ -175,8 +157,8 @@ struct Reader {
     const size_t n = number_length(s);
     char* end = nullptr;
     const double x = n ? std::strtod(s, &end) : 0.0;
-    if (!n || end != s + n) fail(std::string("bad number in ") + what + " near '" + excerpt(s) + "'");
-    if (!std::isfinite(x)) fail(std::string("non-finite number in ") + what + " near '" + excerpt(s) + "'");
+    if (!n || end != s + n) fail(std::string("bad number in ") + what + " near '" + escaped(s) + "'");
+    if (!std::isfinite(x)) fail(std::string("non-finite number in ") + what + " near '" + escaped(s) + "'");
     s = end;
     return x;
   }
@@ -199,12 +181,12 @@ struct Reader {
       if (!*s) return m;
       const char* open = std::strchr(s, '(');
       const char* close = open ? std::strchr(open, ')') : nullptr;
-      if (!close) fail("bad transform near '" + excerpt(s) + "'");
+      if (!close) fail("bad transform near '" + escaped(s) + "'");
       std::string name(s, open);
       while (!name.empty() && is_wsp(name.back())) name.pop_back();
       const std::vector<double> a = numbers(std::string(open + 1, close).c_str(), "a transform");
       auto need = [&](size_t lo, size_t hi) {
-        if (a.size() < lo || a.size() > hi) fail("transform '" + excerpt(name) + "' has the wrong number of values");
+        if (a.size() < lo || a.size() > hi) fail("transform '" + escaped(name) + "' has the wrong number of values");
       };
       Affine t(1.0);
       if (name == "matrix") {
@@ -228,7 +210,7 @@ struct Reader {
         need(1, 1);
         t = matrix(1, std::tan(radians(a[0])), 0, 1, 0, 0);
       } else {
-        fail("unknown transform '" + excerpt(name) + "'");
+        fail("unknown transform '" + escaped(name) + "'");
       }
       m = m * t;
       s = close + 1;
@@ -324,13 +306,13 @@ struct Reader {
       if (std::isalpha(uint8_t(*s))) {
         cmd = *s++;
       } else if (cmd == 0) {
-        fail("path data does not start with a command (near '" + excerpt(s) + "')");
+        fail("path data does not start with a command (near '" + escaped(s) + "')");
       } else if (cmd == 'M') {
         cmd = 'L';  // implicit lineto after moveto
       } else if (cmd == 'm') {
         cmd = 'l';
       } else if (cmd == 'Z' || cmd == 'z') {
-        fail("numbers after a closepath command in path data (near '" + excerpt(s) + "')");
+        fail("numbers after a closepath command in path data (near '" + escaped(s) + "')");
       }
       const bool rel = std::islower(uint8_t(cmd));
       const glm::dvec2 o = rel ? cur : glm::dvec2(0.0);
@@ -385,7 +367,7 @@ struct Reader {
         case 'A':
           fail("elliptical arc commands (A/a) in path data are not supported");
         default:
-          fail("unknown path command '" + excerpt(std::string_view(&cmd, 1)) + "'");
+          fail("unknown path command '" + escaped(std::string_view(&cmd, 1)) + "'");
       }
       prev = cmd;
     }
@@ -478,7 +460,7 @@ struct Reader {
       if (ref.empty()) ref = n.attribute("href").value();
       if (ref.size() < 2 || ref[0] != '#') fail("<use> without a local reference");
       auto it = ids.find(ref.substr(1));
-      if (it == ids.end()) fail("<use> of unknown id '" + excerpt(ref) + "'");
+      if (it == ids.end()) fail("<use> of unknown id '" + escaped(ref) + "'");
       if (f.use_depth >= limits::kMaxSvgUseDepth)
         fail("<use> references nest deeper than " + std::to_string(limits::kMaxSvgUseDepth) + " (a cycle?)");
       const Affine mu = m * matrix(1, 0, 0, 1, attr(n, "x"), attr(n, "y"));
@@ -508,7 +490,7 @@ struct Reader {
 };
 
 SvgGeometry parse(std::string_view text, const std::string& source, const SvgReadOptions& opt) {
-  const std::string name = excerpt(source, source.size());
+  const std::string name = escaped(source, source.size());
   CharacterCheck(text).run(name);
   pugi::xml_document doc;
   const pugi::xml_parse_result res = doc.load_buffer(text.data(), text.size());
@@ -530,18 +512,7 @@ SvgGeometry parse_svg_geometry(const std::string& text, const std::string& sourc
 }
 
 SvgGeometry read_svg_geometry(const std::string& path, const SvgReadOptions& opt) {
-  std::string text;
-  FILE* f = std::fopen(path.c_str(), "rb");
-  bool ok = f != nullptr;
-  if (ok) {
-    std::array<char, 1 << 16> buf;
-    size_t n;
-    while ((n = std::fread(buf.data(), 1, buf.size(), f)) > 0) text.append(buf.data(), n);
-    ok = !std::ferror(f);
-    std::fclose(f);
-  }
-  if (!ok) throw InputError(excerpt(path, path.size()), "cannot read the file");
-  return parse(text, path, opt);
+  return parse(read_input_file(path, limits::kMaxSvgFileBytes, "SVG file"), path, opt);
 }
 
 }  // namespace inkline

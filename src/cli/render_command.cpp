@@ -174,12 +174,8 @@ int render_sequence(const RenderArgs& args, const Scene& scene, const PreparedSc
   seq.frames_ms = frames_timer.ms();
   seq.total_ms = total.ms();
   OutputFiles last;
+  for (auto& w : whole) last.add(w->finished_file());
   if (!args.stats_path.empty()) last.add(args.stats_path, stats_json(stats, &seq));
-  for (auto& w : whole) {
-    w->commit();
-    written.push_back(w->path());
-    announce(w->path());
-  }
   for (const std::string& path : last.commit()) {
     written.push_back(path);
     announce(path);

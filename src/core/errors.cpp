@@ -8,14 +8,14 @@ namespace inkline {
 
 namespace {
 
-// Escapes control characters and cuts the text after max_bytes (at a UTF-8 character's
-// start), marking the cut with "…".
+// Escapes control characters (a whole message stays one line; file names keep their UTF-8)
+// and cuts the text after max_bytes, at a character's start, marking the cut with "...".
 std::string one_line(const std::string& text, size_t max_bytes) {
   static const char* hex = "0123456789abcdef";
   std::string out;
   for (size_t i = 0; i < text.size(); ++i) {
     const unsigned char c = static_cast<unsigned char>(text[i]);
-    if (out.size() >= max_bytes && (c & 0xC0) != 0x80) return out + "…";
+    if (out.size() >= max_bytes && (c & 0xC0) != 0x80) return out + "...";
     if (c == '\n') out += "\\n";
     else if (c == '\r') out += "\\r";
     else if (c == '\t') out += "\\t";
@@ -41,6 +41,22 @@ InputError::InputError(const std::string& what)
 InputError::InputError(const std::string& file, const std::string& what, int line)
     : std::runtime_error(one_line(located(file, what, line), limits::kMaxMessageBytes)) {}
 
-std::string quote(const std::string& text) { return "'" + one_line(text, 40) + "'"; }
+std::string escaped(std::string_view text, size_t max_chars) {
+  static const char* hex = "0123456789abcdef";
+  std::string out;
+  for (size_t i = 0; i < text.size() && i < max_chars; ++i) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if (c == '\n') out += "\\n";
+    else if (c == '\r') out += "\\r";
+    else if (c == '\t') out += "\\t";
+    else if (c == '\\') out += "\\\\";
+    else if (c >= 0x20 && c < 0x7f) out += char(c);
+    else out += std::string("\\x") + hex[c >> 4] + hex[c & 15];
+  }
+  if (text.size() > max_chars) out += "...";
+  return out;
+}
+
+std::string quote(std::string_view text, size_t max_chars) { return "'" + escaped(text, max_chars) + "'"; }
 
 }  // namespace inkline

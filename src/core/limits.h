@@ -4,8 +4,6 @@
 #include <cstddef>
 #include <cstdint>
 
-#include <cstddef>
-
 namespace inkline::limits {
 
 /// Largest output image side [px]. The images drawn with OpenGL (the ID image, id-scale ×
@@ -65,6 +63,9 @@ constexpr double kMaxMeshCoordinate = 1e38;
 // inkline diff, reading one SVG drawing (export/svg_diff.h). The reader keeps one stack entry
 // per open level and never recurses, so these bound memory and time and name the refusal.
 
+/// Largest SVG file read [bytes]: a 4096² hatched render is about 40 MB, and the text of
+/// kMaxSvgPoints vertices fits many times over.
+constexpr size_t kMaxSvgFileBytes = size_t(512) << 20;
 /// Deepest nesting of elements, levels entered through <use> included. Generated drawings
 /// (Cairo, Inkscape, browsers' exports) nest a few dozen levels at most [levels].
 constexpr int kMaxSvgNestingDepth = 256;

@@ -1,8 +1,10 @@
 #include "core/temp_file.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <climits>
 #include <csignal>
+#include <cstdint>
 #include <cstring>
 #include <fcntl.h>
 #include <filesystem>
@@ -21,6 +23,12 @@ namespace inkline {
 namespace {
 
 const char* const kTempSuffix = ".tmp-";
+const char* const kJournalSuffix = ".commit-";
+/// The first and last lines of a commit journal; the lines between are "TEMPORARY\tTARGET".
+const char* const kJournalHeader = "inkline commit journal 1";
+const char* const kJournalEnd = "end";
+/// A journal larger than this is no journal of inkline's (a line per output of one frame).
+constexpr std::uintmax_t kMaxJournalBytes = 1 << 20;
 /// Tries at a fresh random name before giving up (each clash means the name was taken).
 constexpr int kNameTries = 16;
 
@@ -30,8 +38,16 @@ constexpr int kNameTries = 16;
 constexpr int kSlots = 64;
 char g_paths[kSlots][PATH_MAX];
 volatile sig_atomic_t g_used[kSlots];
+// While a commit renames, a signal only is noted, and raised again when the renames are done
+// (any thread may take it, so it is not blocked but deferred).
+volatile sig_atomic_t g_committing = 0;
+volatile sig_atomic_t g_deferred_signal = 0;
 
 extern "C" void remove_temporaries_and_die(int sig) {
+  if (g_committing) {
+    g_deferred_signal = sig;
+    return;
+  }
   for (int i = 0; i < kSlots; ++i)
     if (g_used[i]) ::unlink(g_paths[i]);
   std::signal(sig, SIG_DFL);
@@ -65,20 +81,33 @@ std::string random_hex() {
   return buf;
 }
 
-// The PID in a temporary's name "TARGET.tmp-PID-RANDOM" (or the older "TARGET.tmp-PID"), or
-// -1 when the name is not of that form.
-long pid_of_temporary(const std::string& name, const std::string& target_name) {
-  const std::string prefix = target_name + kTempSuffix;
+// The PID in a name "TARGET" + suffix + "PID-RANDOM" (for temporaries also the older
+// "TARGET.tmp-PID"), or -1 when the name is not of that form.
+long pid_in_name(const std::string& name, const std::string& target_name, const char* suffix) {
+  const std::string prefix = target_name + suffix;
   if (name.rfind(prefix, 0) != 0) return -1;
   const std::string rest = name.substr(prefix.size());
   const size_t dash = rest.find('-');
+  if (dash == std::string::npos && suffix != kTempSuffix) return -1;
   const std::string pid = rest.substr(0, dash);
   if (pid.empty() || pid.size() > 9 || pid.find_first_not_of("0123456789") != std::string::npos) return -1;
   if (dash != std::string::npos && rest.find_first_not_of("0123456789abcdef", dash + 1) != std::string::npos) return -1;
   return std::stol(pid);
 }
 
-bool process_is_running(long pid) { return ::kill(pid_t(pid), 0) == 0 || errno == EPERM; }
+// Whether the process pid may still write: it exists (also when it is another user's) and is
+// not a zombie, which has ended for good but waits for its parent to collect it (a run killed
+// under a parent that has not yet looked, as `timeout -s KILL` leaves it).
+bool process_is_running(long pid) {
+  if (::kill(pid_t(pid), 0) != 0 && errno != EPERM) return false;
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string line;
+  if (!std::getline(stat, line)) return true;  // no /proc: trust kill()
+  const size_t close = line.rfind(')');    // "PID (COMMAND) STATE ...": COMMAND may hold ')'
+  if (close == std::string::npos || close + 2 >= line.size()) return true;
+  const char state = line[close + 2];
+  return state != 'Z' && state != 'X';
+}
 
 }  // namespace
 
@@ -117,7 +146,7 @@ void TempFile::commit() {
 }
 
 OutputFiles::~OutputFiles() {
-  files_.clear();  // removes every temporary not committed
+  owned_.clear();  // removes every temporary not committed
   for (auto it = created_folders_.rbegin(); it != created_folders_.rend(); ++it) {
     std::error_code ec;
     if (fs::is_empty(*it, ec)) fs::remove(*it, ec);
@@ -126,7 +155,8 @@ OutputFiles::~OutputFiles() {
 
 void OutputFiles::add(const std::string& path, const std::string& bytes) {
   for (std::string& f : make_parent_folders(path)) created_folders_.push_back(std::move(f));
-  files_.push_back(std::make_unique<TempFile>(path));
+  owned_.push_back(std::make_unique<TempFile>(path));
+  files_.push_back(owned_.back().get());
   // Plain write(2), so that the error is the system's own ("No space left on device").
   const int fd = ::open(files_.back()->path().c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
   if (fd < 0) throw InputError(path, std::string("cannot write: ") + std::strerror(errno));
@@ -140,13 +170,66 @@ void OutputFiles::add(const std::string& path, const std::string& bytes) {
   if (error != 0) throw InputError(path, std::string("cannot write: ") + std::strerror(error));
 }
 
+void OutputFiles::add(TempFile& written) { files_.push_back(&written); }
+
+namespace {
+
+// The journal of one commit, written before its first rename and removed after its last.
+class CommitJournal {
+ public:
+  explicit CommitJournal(const std::vector<TempFile*>& files) {
+    if (files.size() < 2) return;  // one rename is atomic by itself
+    std::string text = std::string(kJournalHeader) + "\n";
+    for (const TempFile* f : files) {
+      const std::string temp = fs::absolute(f->path()).string(), target = fs::absolute(f->target()).string();
+      if ((temp + target).find_first_of("\t\n") != std::string::npos) return;  // not a line: no journal
+      text += temp + "\t" + target + "\n";
+    }
+    text += std::string(kJournalEnd) + "\n";
+    const std::string& first = files.front()->target();
+    const std::string name = first + kJournalSuffix + std::to_string(::getpid()) + "-" + random_hex();
+    const int fd = ::open(name.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC | O_NOFOLLOW, 0666);
+    if (fd < 0) throw InputError(first, std::string("cannot write: ") + std::strerror(errno));
+    path_ = name;
+    const ssize_t n = ::write(fd, text.data(), text.size());
+    const int error = n == ssize_t(text.size()) ? 0 : n < 0 ? errno : ENOSPC;
+    if (::close(fd) != 0 || error != 0)
+      throw InputError(first, std::string("cannot write: ") + std::strerror(error ? error : errno));
+  }
+  ~CommitJournal() {
+    if (!path_.empty()) ::unlink(path_.c_str());
+  }
+  CommitJournal(const CommitJournal&) = delete;
+  CommitJournal& operator=(const CommitJournal&) = delete;
+
+ private:
+  std::string path_;
+};
+
+// Defers SIGINT, SIGTERM and SIGHUP while it lives, then raises the one that came.
+class SignalsDeferred {
+ public:
+  SignalsDeferred() { g_committing = 1; }
+  ~SignalsDeferred() {
+    g_committing = 0;
+    if (const int sig = g_deferred_signal) std::raise(sig);
+  }
+};
+
+}  // namespace
+
 std::vector<std::string> OutputFiles::commit() {
   std::vector<std::string> targets;
-  for (const auto& f : files_) {
-    f->commit();
-    targets.push_back(f->target());
+  {
+    SignalsDeferred deferred;
+    CommitJournal journal(files_);
+    for (TempFile* f : files_) {
+      f->commit();
+      targets.push_back(f->target());
+    }
   }
   files_.clear();
+  owned_.clear();
   created_folders_.clear();  // they hold the files now
   return targets;
 }
@@ -166,6 +249,37 @@ std::vector<std::string> make_parent_folders(const std::string& path) {
   return created;
 }
 
+namespace {
+
+// Completes the commit whose journal is at path, by the ended process pid: renames every
+// temporary it lists that is still there (and is that process's temporary of the target
+// beside it) onto its target, then removes the journal.
+void complete_commit(const fs::path& path, long pid) {
+  std::error_code ec;
+  const std::uintmax_t size = fs::file_size(path, ec);
+  std::vector<std::string> lines;
+  if (!ec && size <= kMaxJournalBytes) {
+    std::ifstream in(path, std::ios::binary);
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+  }
+  const bool whole = lines.size() >= 3 && lines.front() == kJournalHeader && lines.back() == kJournalEnd;
+  for (size_t i = 1; whole && i + 1 < lines.size(); ++i) {
+    const size_t tab = lines[i].find('\t');
+    if (tab == std::string::npos) continue;
+    const fs::path temp(lines[i].substr(0, tab)), target(lines[i].substr(tab + 1));
+    if (!temp.is_absolute() || temp.parent_path() != target.parent_path()) continue;
+    const std::string target_name = target.filename().string();
+    if (pid_in_name(temp.filename().string(), target_name, kTempSuffix) != pid) continue;
+    struct stat st;
+    if (::lstat(temp.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) continue;
+    if (::lstat(target.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISLNK(st.st_mode)) continue;
+    fs::rename(temp, target, ec);
+  }
+  fs::remove(path, ec);
+}
+
+}  // namespace
+
 void remove_stale_temporaries(const std::vector<std::string>& targets) {
   std::map<fs::path, std::set<std::string>> by_folder;  // folder -> target file names
   for (const std::string& target : targets) {
@@ -173,16 +287,29 @@ void remove_stale_temporaries(const std::vector<std::string>& targets) {
     by_folder[t.parent_path().empty() ? fs::path(".") : t.parent_path()].insert(t.filename().string());
   }
   const long ours = long(::getpid());
+  auto ended = [&](long pid) { return pid > 0 && pid != ours && !process_is_running(pid); };
   for (const auto& [dir, names] : by_folder) {
     std::error_code ec;
+    std::vector<fs::path> journals, temporaries;
     for (const auto& e : fs::directory_iterator(dir, ec)) {
       const std::string name = e.path().filename().string();
-      const size_t at = name.rfind(kTempSuffix);
-      if (at == std::string::npos || !names.count(name.substr(0, at))) continue;
-      const long pid = pid_of_temporary(name, name.substr(0, at));
-      if (pid <= 0 || pid == ours || process_is_running(pid)) continue;
-      fs::remove(e.path(), ec);
+      for (const char* suffix : {kJournalSuffix, kTempSuffix}) {
+        const size_t at = name.rfind(suffix);
+        if (at == std::string::npos || !names.count(name.substr(0, at))) continue;
+        const long pid = pid_in_name(name, name.substr(0, at), suffix);
+        if (!ended(pid)) continue;
+        if (suffix == kJournalSuffix) journals.push_back(e.path());
+        else temporaries.push_back(e.path());
+      }
     }
+    // Journals first (their temporaries are what they complete), in name order.
+    std::sort(journals.begin(), journals.end());
+    for (const fs::path& j : journals) {
+      const std::string name = j.filename().string();
+      const size_t at = name.rfind(kJournalSuffix);
+      complete_commit(fs::absolute(j), pid_in_name(name, name.substr(0, at), kJournalSuffix));
+    }
+    for (const fs::path& t : temporaries) fs::remove(t, ec);
   }
 }
 

@@ -47,11 +47,18 @@ class OutputFiles {
   /// Writes bytes to a temporary file for path. Throws InputError naming path when the
   /// folder cannot be made or the file cannot be written.
   void add(const std::string& path, const std::string& bytes);
-  /// Renames every file onto its target, in the order added; returns the targets.
+  /// Adds a temporary file written elsewhere (a whole sequence's file), to be committed with
+  /// the others; it must live until commit() or this object's end.
+  void add(TempFile& written);
+  /// Renames every file onto its target, in the order added; returns the targets. With more
+  /// than one file, a journal beside the first target lists the renames first (see
+  /// remove_stale_temporaries), so that a run killed among them is completed by the next.
+  /// SIGINT, SIGTERM and SIGHUP wait until the renames are done.
   std::vector<std::string> commit();
 
  private:
-  std::vector<std::unique_ptr<TempFile>> files_;
+  std::vector<std::unique_ptr<TempFile>> owned_;
+  std::vector<TempFile*> files_;              // in the order added
   std::vector<std::string> created_folders_;  // by add(), deepest last
 };
 
@@ -59,9 +66,14 @@ class OutputFiles {
 /// the folders it created, outermost first.
 std::vector<std::string> make_parent_folders(const std::string& path);
 
-/// Removes the temporary files that TempFile left behind for these targets in processes that
-/// are no longer running (a run killed before it could clean up): "TARGET.tmp-PID-…" whose PID
-/// is gone. A live run's temporaries are never touched. Each folder is listed once.
+/// Cleans up after runs that were killed (SIGKILL, power loss) before they could, for these
+/// targets, in processes that are no longer running (a zombie counts as ended): first a
+/// commit cut short among its renames, named by its journal "TARGET.commit-PID-RANDOM"
+/// beside one of the targets, is completed (every temporary it lists that is still there is
+/// renamed onto its target; a journal without its last line was never acted on and is just
+/// removed); then the temporaries "TARGET.tmp-PID-…" are removed. A live run's files are
+/// never touched, and a journal can only rename a temporary of its own run onto the target
+/// beside it that the temporary's name gives. Each folder is listed once.
 void remove_stale_temporaries(const std::vector<std::string>& targets);
 
 /// Writes text (or any bytes) to path through a TempFile (parent folders created).

@@ -1,3 +1,4 @@
+#include "core/errors.h"
 #include "scene/mesh_values.h"
 
 #include <charconv>
@@ -56,22 +57,6 @@ void split_tokens(std::string_view line, std::vector<std::string_view>& out, cha
   }
 }
 
-std::string excerpt(std::string_view text) {
-  std::string out = "'";
-  for (size_t i = 0; i < text.size() && i < kExcerptChars; ++i) {
-    const unsigned char c = static_cast<unsigned char>(text[i]);
-    if (c >= 0x20 && c < 0x7f) {
-      out += char(c);
-    } else {
-      char hex[8];
-      std::snprintf(hex, sizeof hex, "\\x%02x", c);
-      out += hex;
-    }
-  }
-  if (text.size() > kExcerptChars) out += "...";
-  return out + "'";
-}
-
 double text_coordinate(const MeshInput& in, std::string_view token, const char* element,
                        uint64_t index) {
   const std::string_view t = without_plus(token);
@@ -84,12 +69,12 @@ double text_coordinate(const MeshInput& in, std::string_view token, const char* 
   double d = 0.0;
   const auto [dend, dec] = std::from_chars(t.data(), end, d);
   if (dend != end || (dec != std::errc() && dec != std::errc::result_out_of_range))
-    in.fail_at_line(where(element, index) + ": coordinate " + excerpt(token) + " is not a number");
+    in.fail_at_line(where(element, index) + ": coordinate " + quote(token) + " is not a number");
   if (!std::isfinite(d))
-    in.fail_at_line(where(element, index) + " has a non-finite coordinate " + excerpt(token));
+    in.fail_at_line(where(element, index) + " has a non-finite coordinate " + quote(token));
   if (dec == std::errc::result_out_of_range ? !is_tiny(t)
                                             : std::abs(d) > limits::kMaxMeshCoordinate)
-    in.fail_at_line(where(element, index) + ": coordinate " + excerpt(token) + " is " +
+    in.fail_at_line(where(element, index) + ": coordinate " + quote(token) + " is " +
                     beyond_limit());
   return std::copysign(0.0, d == 0.0 && t[0] == '-' ? -1.0 : d);  // too small for a float
 }
@@ -115,9 +100,9 @@ uint64_t text_count(const MeshInput& in, std::string_view token, const char* wha
   int64_t v = 0;
   switch (parse_integer(token, v)) {
     case IntegerToken::not_an_integer:
-      in.fail_at_line(std::string(what) + " " + excerpt(token) + " is not a whole number");
+      in.fail_at_line(std::string(what) + " " + quote(token) + " is not a whole number");
     case IntegerToken::out_of_range:
-      in.fail_at_line(std::string(what) + " " + excerpt(token) + " is out of range");
+      in.fail_at_line(std::string(what) + " " + quote(token) + " is out of range");
     case IntegerToken::ok:
       break;
   }
@@ -129,7 +114,7 @@ uint32_t text_index(const MeshInput& in, std::string_view token) {
   int64_t v = 0;
   switch (parse_integer(token, v)) {
     case IntegerToken::not_an_integer:
-      in.fail_at_line("vertex index " + excerpt(token) + " is not a whole number");
+      in.fail_at_line("vertex index " + quote(token) + " is not a whole number");
     case IntegerToken::out_of_range:
       return kNoVertex;
     case IntegerToken::ok:

@@ -22,13 +22,6 @@ constexpr uint32_t kNoVertex = 0xffffffffu;
 /// first token that begins with `comment` (if it is not '\0'). Clears out first.
 void split_tokens(std::string_view line, std::vector<std::string_view>& out, char comment);
 
-/// How a message shows a piece of the file: in quotes, at most kExcerptChars characters
-/// ("..." after a longer one), every byte that is not printable ASCII as \xNN. A message
-/// never echoes more of a file than this.
-std::string excerpt(std::string_view text);
-/// Most characters excerpt shows.
-constexpr size_t kExcerptChars = 24;
-
 /// One coordinate token of a text file: a decimal number (a leading '+' allowed), rounded
 /// straight from the text to single precision, as OpenMesh's readers read a float. Throws
 /// InputError at in's current line, naming `element` and its `index` ("vertex 12"), for a

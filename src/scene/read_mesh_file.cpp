@@ -1,3 +1,4 @@
+#include "core/errors.h"
 #include "scene/read_mesh_file.h"
 
 #include <algorithm>
@@ -116,7 +117,7 @@ MeshFile read_mesh_file(const std::string& path) {
   else if (ext == "stl")
     f = read_stl(in);
   else
-    in.fail("unknown mesh format " + excerpt("." + ext) + " (expected .off, .obj, .ply or .stl)");
+    in.fail("unknown mesh format " + quote("." + ext) + " (expected .off, .obj, .ply or .stl)");
   keep_valid_polygons(f);
   check_triangles(in, f);
   return f;

@@ -2,6 +2,7 @@
 // v//vn, counted from 1, or from the end of the vertices so far when negative (-1 is the last
 // one). '#' starts a comment; every other statement (vt, vn, g, o, s, usemtl, mtllib, l, …)
 // is ignored, so no material or other file is ever opened.
+#include "core/errors.h"
 #include "scene/mesh_readers.h"
 #include "scene/mesh_values.h"
 
@@ -15,7 +16,7 @@ uint32_t corner_vertex(const MeshInput& in, std::string_view token, uint64_t ver
   int64_t i = 0;
   const IntegerToken status = parse_integer(v, i);
   if (status == IntegerToken::not_an_integer)
-    in.fail_at_line("face corner " + excerpt(token) + " does not start with a vertex index");
+    in.fail_at_line("face corner " + quote(token) + " does not start with a vertex index");
   if (status == IntegerToken::out_of_range || i == 0) return kNoVertex;
   if (i > 0) return binary_index(i - 1);
   const int64_t from_end = int64_t(vertices_so_far) + i;  // i = -1: the last vertex so far

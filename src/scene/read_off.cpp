@@ -5,6 +5,7 @@
 // blank lines are skipped. Binary ("OFF BINARY" and a line break): the counts as three int32,
 // then the vertices and faces as 32-bit floats and ints.
 #include "core/limits.h"
+#include "core/errors.h"
 #include "scene/mesh_readers.h"
 #include "scene/mesh_values.h"
 
@@ -31,7 +32,7 @@ bool parse_keyword(const MeshInput& in, std::string_view t, OffKind& kind) {
   const bool four = take("4"), n = take("n");
   if (t != "OFF") return false;
   if (four || n)
-    in.fail_at_line(excerpt(token) + ": vertices of other than 3 coordinates are not supported");
+    in.fail_at_line(quote(token) + ": vertices of other than 3 coordinates are not supported");
   return true;
 }
 
@@ -81,7 +82,7 @@ MeshFile read_text_off(MeshInput& in, std::vector<std::string_view>& t) {
               std::to_string(face));
     int64_t k = 0;
     if (parse_integer(t[0], k) != IntegerToken::ok)
-      in.fail_at_line("face " + std::to_string(face) + ": corner count " + excerpt(t[0]) +
+      in.fail_at_line("face " + std::to_string(face) + ": corner count " + quote(t[0]) +
                       " is not a whole number");
     if (k < 0)
       in.fail_at_line("face " + std::to_string(face) + " has a negative corner count " +
@@ -220,9 +221,9 @@ MeshFile read_off(MeshInput& in) {
   if (!next_tokens(in, t)) in.fail("no OFF keyword: the file has only blank and comment lines");
   OffKind kind;
   if (!parse_keyword(in, t[0], kind))
-    in.fail_at_line("expected the keyword OFF (or COFF, NOFF, STOFF, ...), found " + excerpt(t[0]));
+    in.fail_at_line("expected the keyword OFF (or COFF, NOFF, STOFF, ...), found " + quote(t[0]));
   if (t.size() > 1 && t[1] == "BINARY") {
-    if (t.size() > 2) in.fail_at_line("binary OFF: unexpected " + excerpt(t[2]) + " after BINARY");
+    if (t.size() > 2) in.fail_at_line("binary OFF: unexpected " + quote(t[2]) + " after BINARY");
     return read_binary_off(in, kind);
   }
   t.erase(t.begin());

@@ -5,6 +5,7 @@
 // (or vertex_index) list are read; everything else is skipped by its declared size.
 #include <array>
 
+#include "core/errors.h"
 #include "scene/mesh_readers.h"
 #include "scene/mesh_values.h"
 
@@ -79,7 +80,7 @@ struct Header {
 Type type_of(const MeshInput& in, std::string_view name) {
   for (const TypeName& t : kTypeNames)
     if (t.name == name) return t.type;
-  in.fail_at_line("unknown PLY type " + excerpt(name));
+  in.fail_at_line("unknown PLY type " + quote(name));
 }
 
 /// Reads the header up to and with its end_header line; throws for anything else in it.
@@ -89,7 +90,7 @@ Header read_header(MeshInput& in) {
   in.next_line(line);
   split_tokens(line, t, '\0');
   if (t.size() != 1 || (t[0] != "ply" && t[0] != "PLY"))
-    in.fail_at_line("not a PLY file: the first line is " + excerpt(line) + ", not 'ply'");
+    in.fail_at_line("not a PLY file: the first line is " + quote(line) + ", not 'ply'");
   Header h;
   bool has_format = false;
   for (;;) {
@@ -106,7 +107,7 @@ Header read_header(MeshInput& in) {
       else if (t[1] == "binary_big_endian")
         h.format = Format::big_endian;
       else
-        in.fail_at_line("unknown PLY format " + excerpt(t[1]));
+        in.fail_at_line("unknown PLY format " + quote(t[1]));
       has_format = true;
     } else if (t[0] == "element") {
       if (t.size() != 3) in.fail_at_line("expected 'element NAME COUNT'");
@@ -127,7 +128,7 @@ Header read_header(MeshInput& in) {
       p.name = std::string(t.back());
       h.elements.back().properties.push_back(std::move(p));
     } else {
-      in.fail_at_line("unknown PLY header line " + excerpt(line) +
+      in.fail_at_line("unknown PLY header line " + quote(line) +
                       " (the header ends with end_header)");
     }
   }

@@ -9,6 +9,7 @@
 #include <cctype>
 #include <cstring>
 
+#include "core/errors.h"
 #include "scene/mesh_readers.h"
 #include "scene/mesh_values.h"
 
@@ -124,7 +125,7 @@ MeshFile read_ascii_stl(MeshInput& in) {
   std::vector<std::string_view> t;
   std::string_view line;
   auto expect = [&](const char* what, std::string_view found) {
-    in.fail_at_line("ASCII STL: expected " + std::string(what) + ", found " + excerpt(found));
+    in.fail_at_line("ASCII STL: expected " + std::string(what) + ", found " + quote(found));
   };
   while (in.next_line(line)) {
     split_tokens(line, t, '\0');

@@ -20,11 +20,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_UNDEFINED__)
-constexpr double kSlower = 4.0;
-#else
-constexpr double kSlower = 1.0;
-#endif
+constexpr double kSlower = inkline::test::kSanitizerSlowdown;
 
 const char* kTetrahedron = "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
 

@@ -1,13 +1,15 @@
 // SIGKILL at random moments of a big hatched render (issue "Hardening", docs/reliability.md):
 // the files of the run before are intact every time, the set of outputs is never half old
-// and half new, and what a killed run left behind (its temporaries, named for its PID) is
-// removed by the next run to the same outputs.
+// and half new (or, killed among the renames of the commit, its journal is there for the
+// next run to complete), and what a killed run left behind (its temporaries, named for its
+// PID) is removed by the next run to the same outputs.
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <filesystem>
 #include <random>
 #include <regex>
+#include <utility>
 #include <vector>
 
 #include "support/cli.h"
@@ -40,10 +42,22 @@ std::vector<std::string> read_set(const std::string& dir) {
   return out;
 }
 
-std::vector<std::string> temporaries(const std::string& dir) {
+// The files in dir whose names hold part: ".tmp-" for temporaries, ".commit-" for journals.
+std::vector<std::string> named(const std::string& dir, const char* part) {
   std::vector<std::string> out;
   for (const auto& e : fs::directory_iterator(dir))
-    if (e.path().filename().string().find(".tmp-") != std::string::npos) out.push_back(e.path().filename().string());
+    if (e.path().filename().string().find(part) != std::string::npos) out.push_back(e.path().filename().string());
+  return out;
+}
+std::vector<std::string> temporaries(const std::string& dir) { return named(dir, ".tmp-"); }
+std::vector<std::string> journals(const std::string& dir) { return named(dir, ".commit-"); }
+
+// Which file of the set is old, new or neither, for the message of a failure.
+std::string describe(const std::vector<std::string>& now, const std::vector<std::string>& old_set,
+                     const std::vector<std::string>& new_set) {
+  std::string out;
+  for (size_t i = 0; i < kOutputs.size(); ++i)
+    out += kOutputs[i] + (now[i] == old_set[i] ? " old" : now[i] == new_set[i] ? " new" : " neither") + "; ";
   return out;
 }
 
@@ -64,28 +78,51 @@ TEST(kill, outputs_stay_whole_and_the_next_run_clears_the_temporaries) {
   const std::vector<std::string> new_set = read_set(reference);
   ASSERT_NE(old_set, new_set);
 
-  std::mt19937 rng(20261215);  // seeded: the moments are random, the test repeatable
-  std::uniform_real_distribution<double> moment(0.0, 1.0);
-  int left_temporaries = 0, finished = 0;
+  // The moments are random, seeded, within a window that closes in on the writing: a kill
+  // that found nothing begun moves its start later, one after the run finished moves its end
+  // earlier. On a loaded machine the run's phases shift, and the window follows them.
+  std::mt19937 rng(20261215);
+  double early = 0.0, late = 1.2 * whole_s;
+  int left_temporaries = 0, left_journals = 0, finished = 0;
   for (int trial = 0; trial < 20; ++trial) {
+    const double at = std::uniform_real_distribution<double>(early, late)(rng);
     char kill_after[32];
-    std::snprintf(kill_after, sizeof kill_after, "%.3f", moment(rng) * whole_s);
-    test::run_shell("cd '" + dir + "' && timeout -s KILL " + kill_after + " '" INKLINE_BINARY "' " + render +
+    std::snprintf(kill_after, sizeof kill_after, "%.3f", at);
+    // --foreground: timeout kills inkline alone and waits for it; without it, timeout also
+    // kills itself, and the next run may start while the killed one is still ending.
+    test::run_shell("cd '" + dir + "' && timeout --foreground -s KILL " + kill_after + " '" INKLINE_BINARY "' " + render +
                     " >/dev/null 2>&1");
     const std::vector<std::string> now = read_set(dir);
-    EXPECT_TRUE(now == old_set || now == new_set) << "killed after " << kill_after << " s: a mixed or damaged set";
-    if (!temporaries(dir).empty()) ++left_temporaries;
-    if (now == new_set) {  // it finished in time: put the old set back for the next kill
+    // Whole, or cut short among the renames of the commit: then its journal is there, and the
+    // next run completes it (tests/core/temp_file_test.cpp) before anything else.
+    const bool cut_short = !journals(dir).empty();
+    EXPECT_TRUE(now == old_set || now == new_set || cut_short)
+        << "killed after " << kill_after << " s: a mixed or damaged set: " << describe(now, old_set, new_set);
+    if (cut_short) {
+      ++left_journals;
+      ++left_temporaries;
+    } else if (!temporaries(dir).empty()) {
+      ++left_temporaries;
+    } else if (now == new_set) {  // it finished in time: put the old set back for the next kill
       ++finished;
+      late = at;
       ASSERT_EQ(test::run_inkline(render + " --eye 3,-1,1", dir).code, 0);
+    } else {  // killed before it wrote anything
+      early = at;
+    }
+    if (early >= late) {  // the phases moved (load changed): open the window again around them
+      std::swap(early, late);
+      early *= 0.8;
+      late *= 1.2;
     }
   }
   EXPECT_GT(left_temporaries, 0) << "no kill came while files were written: the test tested nothing";
-  std::cout << "    20 kills: " << left_temporaries << " left temporaries, " << finished << " finished first ("
-            << whole_s << " s a run)\n";
+  std::cout << "    20 kills: " << left_temporaries << " left temporaries (" << left_journals
+            << " among the renames), " << finished << " finished first (" << whole_s << " s a run)\n";
 
   // The next run to the same outputs removes the killed runs' temporaries, and writes the set.
   ASSERT_EQ(test::run_inkline(render, dir).code, 0);
   EXPECT_EQ(temporaries(dir), std::vector<std::string>{});
+  EXPECT_EQ(journals(dir), std::vector<std::string>{});
   EXPECT_EQ(read_set(dir), new_set);
 }

@@ -75,6 +75,7 @@ TEST(temp_file, output_files_commit_together_or_leave_nothing) {
   EXPECT_EQ(files.commit(), (std::vector<std::string>{dir + "/old.svg", dir + "/new/a.png"}));
   EXPECT_EQ(test::slurp(dir + "/old.svg"), "new");
   EXPECT_EQ(names_in(dir + "/new"), (std::vector<std::string>{"a.png"}));
+  EXPECT_EQ(names_in(dir), (std::vector<std::string>{"blocker", "new", "old.svg"})) << "no journal is left";
 }
 
 TEST(temp_file, stale_temporaries_of_dead_runs_go_live_ones_stay) {
@@ -96,6 +97,99 @@ TEST(temp_file, stale_temporaries_of_dead_runs_go_live_ones_stay) {
   EXPECT_EQ(names_in(dir), (std::vector<std::string>{"f.svg.tmp-1-0123456789abcdef",
                                                       "f.svg.tmp-" + std::to_string(::getpid()) + "-0123456789abcdef",
                                                       "f.svg.tmp-notes", "g.svg.tmp-" + std::to_string(dead)}));
+}
+
+namespace {
+
+pid_t ended_process() {  // a process that has exited and been collected: its PID is free
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  ::waitpid(child, nullptr, 0);
+  return child;
+}
+
+}  // namespace
+
+// A run killed among the renames of its commit: its journal names the renames, and the next
+// run completes them, so the set is whole again (all new). A journal without its last line
+// was written by a run killed before its first rename: only removed.
+TEST(temp_file, a_commit_cut_short_is_completed_by_the_next_run) {
+  const std::string dir = fs::absolute(test::fresh_dir("temp-journal")).string();
+  const std::string pid = std::to_string(ended_process());
+  auto temp = [&](const std::string& target) { return dir + "/" + target + ".tmp-" + pid + "-0123456789abcdef"; };
+  for (const char* t : {"a.svg", "b.pdf", "c.json"}) std::ofstream(dir + "/" + t) << "old";
+  // a.svg was renamed, then the run was killed: b.pdf and c.json are still temporaries.
+  std::ofstream(dir + "/a.svg") << "new";
+  std::ofstream(temp("b.pdf")) << "new";
+  std::ofstream(temp("c.json")) << "new";
+  std::ofstream(dir + "/a.svg.commit-" + pid + "-0123456789abcdef")
+      << "inkline commit journal 1\n" << temp("a.svg") << "\t" << dir << "/a.svg\n"
+      << temp("b.pdf") << "\t" << dir << "/b.pdf\n" << temp("c.json") << "\t" << dir << "/c.json\nend\n";
+  remove_stale_temporaries({dir + "/a.svg", dir + "/b.pdf", dir + "/c.json"});
+  EXPECT_EQ(names_in(dir), (std::vector<std::string>{"a.svg", "b.pdf", "c.json"}));
+  for (const char* t : {"a.svg", "b.pdf", "c.json"}) EXPECT_EQ(test::slurp(dir + "/" + t), "new") << t;
+
+  // Killed while writing the journal: nothing was renamed, the temporaries go.
+  std::ofstream(temp("b.pdf")) << "newer";
+  std::ofstream(dir + "/a.svg.commit-" + pid + "-00000000000000ff")
+      << "inkline commit journal 1\n" << temp("b.pdf") << "\t" << dir << "/b.pdf\n";
+  remove_stale_temporaries({dir + "/a.svg", dir + "/b.pdf"});
+  EXPECT_EQ(names_in(dir), (std::vector<std::string>{"a.svg", "b.pdf", "c.json"}));
+  EXPECT_EQ(test::slurp(dir + "/b.pdf"), "new");
+}
+
+// A journal renames only its own run's temporary of the target beside it: a forged one
+// cannot move another file onto a target, nor a temporary into another folder.
+TEST(temp_file, a_journal_renames_only_its_own_temporaries) {
+  const std::string dir = fs::absolute(test::fresh_dir("temp-forged")).string();
+  fs::create_directory(dir + "/elsewhere");
+  const std::string pid = std::to_string(ended_process()), other = std::to_string(ended_process());
+  std::ofstream(dir + "/a.svg") << "old";
+  std::ofstream(dir + "/secret") << "secret";
+  std::ofstream(dir + "/a.svg.tmp-" + other + "-0123456789abcdef") << "another run's";
+  std::ofstream(dir + "/b.svg.tmp-" + pid + "-0123456789abcdef") << "b's";
+  std::ofstream(dir + "/a.svg.commit-" + pid + "-0123456789abcdef")
+      << "inkline commit journal 1\n"
+      << dir << "/secret\t" << dir << "/a.svg\n"                                     // not a temporary
+      << dir << "/a.svg.tmp-" << other << "-0123456789abcdef\t" << dir << "/a.svg\n"  // another PID's
+      << dir << "/b.svg.tmp-" << pid << "-0123456789abcdef\t" << dir << "/a.svg\n"    // another target's
+      << dir << "/b.svg.tmp-" << pid << "-0123456789abcdef\t" << dir << "/elsewhere/b.svg\n"  // another folder
+      << "end\n";
+  remove_stale_temporaries({dir + "/a.svg"});
+  EXPECT_EQ(test::slurp(dir + "/a.svg"), "old");
+  EXPECT_EQ(test::slurp(dir + "/secret"), "secret");
+  EXPECT_TRUE(fs::is_empty(dir + "/elsewhere"));
+  EXPECT_FALSE(fs::exists(dir + "/a.svg.commit-" + pid + "-0123456789abcdef")) << "the journal is removed";
+}
+
+// A killed run whose parent has not collected it yet (a zombie, as `timeout -s KILL` leaves
+// its child) will never write again: its temporaries go; a live child's stay.
+TEST(temp_file, a_zombie_runs_temporaries_go) {
+  const std::string dir = test::fresh_dir("temp-zombie");
+  const pid_t zombie = ::fork();
+  if (zombie == 0) ::_exit(0);
+  const pid_t alive = ::fork();
+  if (alive == 0) {
+    ::pause();
+    ::_exit(0);
+  }
+  // Wait until the first child has exited; WNOWAIT leaves it a zombie (nobody collects it).
+  siginfo_t info{};
+  for (int i = 0; i < 5000; ++i) {
+    info.si_pid = 0;
+    if (::waitid(P_PID, zombie, &info, WEXITED | WNOHANG | WNOWAIT) == 0 && info.si_pid == zombie) break;
+    ::usleep(1000);
+  }
+  ASSERT_EQ(info.si_pid, zombie);
+  const std::string z = "f.svg.tmp-" + std::to_string(zombie) + "-0123456789abcdef";
+  const std::string a = "f.svg.tmp-" + std::to_string(alive) + "-0123456789abcdef";
+  std::ofstream(dir + "/" + z) << "x";
+  std::ofstream(dir + "/" + a) << "x";
+  remove_stale_temporaries({dir + "/f.svg"});
+  EXPECT_EQ(names_in(dir), std::vector<std::string>{a});
+  ::kill(alive, SIGKILL);
+  ::waitpid(alive, nullptr, 0);
+  ::waitpid(zombie, nullptr, 0);
 }
 
 TEST(temp_file, sigterm_removes_the_temporaries) {

@@ -194,3 +194,13 @@ TEST(docs, references_stay_in_the_repository) {
     EXPECT_EQ(slurp(kRoot / top).find("../shared"), std::string::npos) << top;
   EXPECT_GT(files, 100u);
 }
+
+// docs/reliability.md names every limit of core/limits.h (with what it bounds).
+TEST(docs, reliability_lists_every_limit) {
+  const std::string limits = slurp(kRoot / "src/core/limits.h"), doc = slurp(kRoot / "docs/reliability.md");
+  const std::regex constant("constexpr [a-z0-9_:]+ (k[A-Za-z0-9]+) =");
+  int n = 0;
+  for (std::sregex_iterator it(limits.begin(), limits.end(), constant), end; it != end; ++it, ++n)
+    EXPECT_NE(doc.find("`" + (*it)[1].str() + "`"), std::string::npos) << (*it)[1].str() << " is not in docs/reliability.md";
+  EXPECT_GT(n, 10);
+}

@@ -19,14 +19,16 @@
 #include "core/limits.h"
 #include "core/math.h"
 #include "core/tolerances.h"
+#include "support/cli.h"
 
 using namespace inkline;
 namespace fs = std::filesystem;
 
 namespace {
 
-/// Every case finishes well within this (they take milliseconds to a few seconds) [s].
-constexpr double kHangGuardS = 30.0;
+/// Every case finishes well within this (they take milliseconds to a few seconds in an
+/// optimised build, up to ten times that under the sanitizers) [s].
+constexpr double kHangGuardS = 30.0 * test::kSanitizerSlowdown;
 
 std::string svg(const std::string& body) {
   return "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\">" + body +
@@ -403,5 +405,5 @@ TEST(svg_diff_hostile, messages_are_one_short_line) {
     msg = e.what();
   }
   EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
-  EXPECT_NE(msg.find("two\\x0Alines.svg"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("two\\nlines.svg"), std::string::npos) << msg;
 }

@@ -22,6 +22,7 @@
 #include "core/errors.h"
 #include "core/limits.h"
 #include "scene/load_mesh.h"
+#include "support/cli.h"
 #include "support/scenes.h"
 
 namespace inkline {
@@ -32,7 +33,7 @@ using Clock = std::chrono::steady_clock;
 
 /// How long loading a hostile file may take [s]: generous, for a loaded machine; before the
 /// fixes these files took from 10 s to forever.
-constexpr double kMaxSeconds = 2.0;
+constexpr double kMaxSeconds = 2.0 * test::kSanitizerSlowdown;
 /// The program's address space in the CLI cases [KiB]: 256 MB.
 constexpr long kAddressSpaceKiB = 256 * 1024;
 
@@ -290,28 +291,16 @@ TEST_P(hostile_mesh, is_an_input_error_in_time) {
   EXPECT_LT(seconds, kMaxSeconds);
 }
 
-/// The program on a file: exit code, output (stdout and stderr), and how long it took [s].
-struct Run {
-  int code = -1;
-  std::string output;
-  double seconds = 0.0;
-};
-
-Run render(const std::string& file, const std::string& dir) {
-  const std::string cmd = "cd '" + dir + "' && ulimit -v " + std::to_string(kAddressSpaceKiB) +
-                          " && '" INKLINE_BINARY "' render '" + file + "' -o out.svg 2>&1";
-  const auto start = Clock::now();
-  Run r;
-  FILE* p = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf;
-  for (size_t n; (n = fread(buf.data(), 1, buf.size(), p)) > 0;) r.output.append(buf.data(), n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  return r;
+/// The program on a file, measured. The optimised build runs within kAddressSpaceKiB of
+/// address space, so that any huge allocation fails at once; the sanitizer build cannot
+/// (AddressSanitizer reserves terabytes of address space) and bounds its peak memory instead.
+test::MeasuredRun render(const std::string& file, const std::string& dir) {
+  return test::run_inkline_measured("render '" + file + "' -o out.svg", dir,
+                                    10.0 * kMaxSeconds,
+                                    test::kSanitized ? 0 : kAddressSpaceKiB);
 }
 
-void expect_refused(const Run& r, const std::string& file, const std::string& dir,
+void expect_refused(const test::MeasuredRun& r, const std::string& file, const std::string& dir,
                     const char* what) {
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find(file), std::string::npos) << r.output;
@@ -319,6 +308,7 @@ void expect_refused(const Run& r, const std::string& file, const std::string& di
   EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one line: " << r.output;
   EXPECT_FALSE(fs::exists(dir + "/out.svg")) << "nothing is written";
   EXPECT_LT(r.seconds, kMaxSeconds);
+  if (test::kSanitized) EXPECT_LT(r.max_rss_kb, 2 * kAddressSpaceKiB);
 }
 
 TEST_P(hostile_mesh, program_exits_2_in_256_mb_and_writes_nothing) {

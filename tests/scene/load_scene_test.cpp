@@ -229,7 +229,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"nul_reference_hex", "<style name=\"a&#x000;b\"/>", 3, "(&#x000;)"},
         BadScene{"multi_line_text", "<camera/>\nsome\ntext\n", 3, "unexpected text 'some\\ntext'"},
         BadScene{"long_text", "<camera/>0123456789012345678901234567890123456789-and-more", 3,
-                 "unexpected text '0123456789012345678901234567890123456789…'"},
+                 "unexpected text '012345678901234567890123...'"},
         BadScene{"near_after_far", "<camera near=\"5\" far=\"1\"/>", 3, "attribute 'far'"},
         BadScene{"fov_on_orthographic", "<camera projection=\"orthographic\" fov=\"30\"/>", 3,
                  "attribute 'fov'"},

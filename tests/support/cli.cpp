@@ -27,7 +27,8 @@ CommandRun run_inkline(const std::string& args, const std::string& cwd) {
   return run_shell("cd '" + cwd + "' && '" INKLINE_BINARY "' " + args + " 2>&1");
 }
 
-MeasuredRun run_inkline_measured(const std::string& args, const std::string& cwd, double kill_after_s) {
+MeasuredRun run_inkline_measured(const std::string& args, const std::string& cwd, double kill_after_s,
+                                 long address_space_kib) {
   MeasuredRun r;
   int out[2];
   if (pipe2(out, O_CLOEXEC) != 0) return r;
@@ -39,6 +40,11 @@ MeasuredRun run_inkline_measured(const std::string& args, const std::string& cwd
     dup2(out[1], 1);
     dup2(out[1], 2);
     if (chdir(cwd.c_str()) != 0) _exit(127);
+    if (address_space_kib > 0) {
+      const rlim_t bytes = rlim_t(address_space_kib) * 1024;
+      const rlimit limit{bytes, bytes};
+      if (setrlimit(RLIMIT_AS, &limit) != 0) _exit(127);
+    }
     execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
