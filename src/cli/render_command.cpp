@@ -57,10 +57,20 @@ Routes route(const Scene& scene, int frames) {
 }
 
 // The frame's stats as --stats writes them: the stages', then export and the frame's total.
-FrameStats frame_stats(const FrameResult& r, double export_ms, double total_ms) {
+// The faces the loader dropped, by reason: part of every frame's counts.
+void add_faces_dropped(FrameStats& s, const PreparedScene& prepared) {
+  s.add_count("faces_dropped.degenerate", double(prepared.degenerate_faces));
+  s.add_count("faces_dropped.non_manifold", double(prepared.non_manifold_faces));
+  s.add_count("faces_dropped.bad_index", double(prepared.bad_index_faces));
+  s.add_count("faces_dropped.too_few_corners", double(prepared.too_few_corners_faces));
+  s.add_count("faces_dropped.repeated_vertex", double(prepared.repeated_vertex_faces));
+}
+
+FrameStats frame_stats(const FrameResult& r, const PreparedScene& prepared, double export_ms, double total_ms) {
   FrameStats s = r.stats;
   s.add_ms("export", export_ms);
   s.add_ms("total", total_ms);
+  add_faces_dropped(s, prepared);
   return s;
 }
 
@@ -90,11 +100,7 @@ int render_still(const RenderArgs& args, const Scene& scene, const PreparedScene
   stats.add_ms("export", export_ms);
   stats.add_ms("total", total.ms());
   stats.counts = result.stats.counts;
-  stats.add_count("faces_dropped.degenerate", double(prepared.degenerate_faces));
-  stats.add_count("faces_dropped.non_manifold", double(prepared.non_manifold_faces));
-  stats.add_count("faces_dropped.bad_index", double(prepared.bad_index_faces));
-  stats.add_count("faces_dropped.too_few_corners", double(prepared.too_few_corners_faces));
-  stats.add_count("faces_dropped.repeated_vertex", double(prepared.repeated_vertex_faces));
+  add_faces_dropped(stats, prepared);
   if (!args.stats_path.empty()) files.add(args.stats_path, stats_json({stats}));
   const std::vector<std::string> written = files.commit();
   if (!args.quiet)
@@ -164,7 +170,7 @@ int render_sequence(const RenderArgs& args, const Scene& scene, const PreparedSc
     const double export_ms = write_timer.ms();
     seq.writing_ms += export_ms;
     ++seq.frames;
-    stats.push_back(frame_stats(r, export_ms, frame_timer.ms()));
+    stats.push_back(frame_stats(r, prepared, export_ms, frame_timer.ms()));
     progress.frame_done();
   }
   // The files of the whole sequence and the stats appear together or not at all.

@@ -164,10 +164,17 @@ TEST(cli, stats_count_the_faces_dropped) {
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_EQ(r.output, "") << "nothing of OpenMesh's on the terminal";
   const std::string json = inkline::test::slurp(dir + "/m.json");
-  EXPECT_NE(json.find("\"faces_dropped\": {\"degenerate\": 0, \"non_manifold\": 0, \"bad_index\": 2, "
-                      "\"too_few_corners\": 1, \"repeated_vertex\": 1}"),
-            std::string::npos)
-      << json;
+  const std::string dropped =
+      "\"faces_dropped\": {\"degenerate\": 0, \"non_manifold\": 0, \"bad_index\": 2, "
+      "\"too_few_corners\": 1, \"repeated_vertex\": 1}";
+  EXPECT_NE(json.find(dropped), std::string::npos) << json;
+  // Every frame of a sequence counts them too.
+  const CliRun seq = run("render m.off --visibility exact --frames 1-2 --turntable 90 -q -o m-####.svg --stats s.json", dir);
+  ASSERT_EQ(seq.code, 0) << seq.output;
+  const std::string sj = inkline::test::slurp(dir + "/s.json");
+  const size_t first = sj.find(dropped);
+  ASSERT_NE(first, std::string::npos) << sj;
+  EXPECT_NE(sj.find(dropped, first + 1), std::string::npos) << sj;
 }
 
 // The output folder cannot be made (its parent is a file): exit 2, message names the path,

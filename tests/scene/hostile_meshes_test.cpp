@@ -308,7 +308,9 @@ void expect_refused(const test::MeasuredRun& r, const std::string& file, const s
   EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one line: " << r.output;
   EXPECT_FALSE(fs::exists(dir + "/out.svg")) << "nothing is written";
   EXPECT_LT(r.seconds, kMaxSeconds);
-  if (test::kSanitized) EXPECT_LT(r.max_rss_kb, 2 * kAddressSpaceKiB);
+  if (test::kSanitized) {
+    EXPECT_LT(r.max_rss_kb, 2 * kAddressSpaceKiB);
+  }
 }
 
 TEST_P(hostile_mesh, program_exits_2_in_256_mb_and_writes_nothing) {
