@@ -190,11 +190,14 @@ class CommitJournal {
     const std::string name = first + kJournalSuffix + std::to_string(::getpid()) + "-" + random_hex();
     const int fd = ::open(name.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC | O_NOFOLLOW, 0666);
     if (fd < 0) throw InputError(first, std::string("cannot write: ") + std::strerror(errno));
-    path_ = name;
     const ssize_t n = ::write(fd, text.data(), text.size());
-    const int error = n == ssize_t(text.size()) ? 0 : n < 0 ? errno : ENOSPC;
-    if (::close(fd) != 0 || error != 0)
-      throw InputError(first, std::string("cannot write: ") + std::strerror(error ? error : errno));
+    int error = n == ssize_t(text.size()) ? 0 : n < 0 ? errno : ENOSPC;
+    if (::close(fd) != 0 && error == 0) error = errno;
+    if (error != 0) {  // the destructor will not run: remove it here
+      ::unlink(name.c_str());
+      throw InputError(first, std::string("cannot write: ") + std::strerror(error));
+    }
+    path_ = name;
   }
   ~CommitJournal() {
     if (!path_.empty()) ::unlink(path_.c_str());
