@@ -56,7 +56,6 @@ Routes route(const Scene& scene, int frames) {
   return r;
 }
 
-// The frame's stats as --stats writes them: the stages', then export and the frame's total.
 // The faces the loader dropped, by reason: part of every frame's counts.
 void add_faces_dropped(FrameStats& s, const PreparedScene& prepared) {
   s.add_count("faces_dropped.degenerate", double(prepared.degenerate_faces));
@@ -66,6 +65,8 @@ void add_faces_dropped(FrameStats& s, const PreparedScene& prepared) {
   s.add_count("faces_dropped.repeated_vertex", double(prepared.repeated_vertex_faces));
 }
 
+// The frame's stats as --stats writes them: the stages', then export, the frame's total and
+// the faces dropped.
 FrameStats frame_stats(const FrameResult& r, const PreparedScene& prepared, double export_ms, double total_ms) {
   FrameStats s = r.stats;
   s.add_ms("export", export_ms);
