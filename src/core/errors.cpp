@@ -8,19 +8,27 @@ namespace inkline {
 
 namespace {
 
-// Escapes control characters (a whole message stays one line; file names keep their UTF-8)
-// and cuts the text after max_bytes, at a character's start, marking the cut with "...".
-std::string one_line(const std::string& text, size_t max_bytes) {
+// Appends byte c to out, escaped: \n \r \t by name, control bytes as \xNN; with
+// ascii_only, also '\\' and every byte past ASCII (quoted input), else those stay as they
+// are (a whole message keeps its file names' UTF-8).
+void append_escaped(std::string& out, unsigned char c, bool ascii_only) {
   static const char* hex = "0123456789abcdef";
+  if (c == '\n') out += "\\n";
+  else if (c == '\r') out += "\\r";
+  else if (c == '\t') out += "\\t";
+  else if (c == '\\' && ascii_only) out += "\\\\";
+  else if (c < 0x20 || c == 0x7f || (c > 0x7f && ascii_only)) out += std::string("\\x") + hex[c >> 4] + hex[c & 15];
+  else out += char(c);
+}
+
+// One line: control characters escaped, cut after max_bytes at a character's start, the cut
+// marked with "...".
+std::string one_line(const std::string& text, size_t max_bytes) {
   std::string out;
-  for (size_t i = 0; i < text.size(); ++i) {
-    const unsigned char c = static_cast<unsigned char>(text[i]);
+  for (const char ch : text) {
+    const auto c = static_cast<unsigned char>(ch);
     if (out.size() >= max_bytes && (c & 0xC0) != 0x80) return out + "...";
-    if (c == '\n') out += "\\n";
-    else if (c == '\r') out += "\\r";
-    else if (c == '\t') out += "\\t";
-    else if (c < 0x20 || c == 0x7f) out += std::string("\\x") + hex[c >> 4] + hex[c & 15];
-    else out += char(c);
+    append_escaped(out, c, false);
   }
   return out;
 }
@@ -42,17 +50,8 @@ InputError::InputError(const std::string& file, const std::string& what, int lin
     : std::runtime_error(one_line(located(file, what, line), limits::kMaxMessageBytes)) {}
 
 std::string escaped(std::string_view text, size_t max_chars) {
-  static const char* hex = "0123456789abcdef";
   std::string out;
-  for (size_t i = 0; i < text.size() && i < max_chars; ++i) {
-    const unsigned char c = static_cast<unsigned char>(text[i]);
-    if (c == '\n') out += "\\n";
-    else if (c == '\r') out += "\\r";
-    else if (c == '\t') out += "\\t";
-    else if (c == '\\') out += "\\\\";
-    else if (c >= 0x20 && c < 0x7f) out += char(c);
-    else out += std::string("\\x") + hex[c >> 4] + hex[c & 15];
-  }
+  for (size_t i = 0; i < text.size() && i < max_chars; ++i) append_escaped(out, static_cast<unsigned char>(text[i]), true);
   if (text.size() > max_chars) out += "...";
   return out;
 }

@@ -3,9 +3,29 @@
 // with its size bounded: only a regular file of at most max_bytes is read, so that no path
 // (/dev/zero, a FIFO, a sparse 4 GB file) can make a reader wait or grow its memory.
 #include <cstddef>
+#include <cstdint>
 #include <string>
 
 namespace inkline {
+
+/// A regular file open for reading (closed with this object). Throws InputError naming path
+/// (what = "scene file", "mesh file", … in the message) when it does not exist, cannot be
+/// opened, or is not a regular file (a folder, FIFO or device: opened without waiting for a
+/// writer, then refused).
+class InputFile {
+ public:
+  InputFile(const std::string& path, const char* what);
+  ~InputFile();
+  InputFile(const InputFile&) = delete;
+  InputFile& operator=(const InputFile&) = delete;
+
+  int fd() const { return fd_; }
+  uint64_t size() const { return size_; }  // [bytes] at open time
+
+ private:
+  int fd_ = -1;
+  uint64_t size_ = 0;
+};
 
 /// The bytes of the file at path. Throws InputError naming path (what = "scene file",
 /// "texture file", … in the message) when it cannot be opened, is not a regular file (a

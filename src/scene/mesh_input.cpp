@@ -4,8 +4,6 @@
 #include <cerrno>
 #include <cstring>
 
-#include <fcntl.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
 #include "core/errors.h"
@@ -25,29 +23,12 @@ std::string system_error_text() { return std::strerror(errno); }
 
 }  // namespace
 
-MeshInput::MeshInput(std::string path) : path_(std::move(path)) {
-  // O_NONBLOCK: opening a FIFO must not wait for a writer; fstat then refuses it.
-  fd_ = ::open(path_.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-  if (fd_ < 0) {
-    if (errno == ENOENT || errno == ENOTDIR) fail("no such file (or not a regular file)");
-    fail("cannot open the file for reading (" + system_error_text() + ")");
-  }
-  struct stat st {};
-  if (::fstat(fd_, &st) != 0) fail("cannot read the file (" + system_error_text() + ")");
-  if (!S_ISREG(st.st_mode))
-    fail("not a regular file (a folder, FIFO or device): only mesh files are read");
-  const int flags = ::fcntl(fd_, F_GETFL);
-  if (flags >= 0) ::fcntl(fd_, F_SETFL, flags & ~O_NONBLOCK);
-  size_ = uint64_t(st.st_size);
+MeshInput::MeshInput(std::string path) : path_(std::move(path)), file_(path_, "mesh file"), size_(file_.size()) {
   if (size_ == 0) fail("file is empty");
   if (size_ > limits::kMaxMeshFileBytes)
     fail("file has " + std::to_string(size_) + " bytes, more than the " +
          std::to_string(limits::kMaxMeshFileBytes) + " a mesh file may have");
   buffer_.resize(size_t(std::min<uint64_t>(size_, kReadChunkBytes)));
-}
-
-MeshInput::~MeshInput() {
-  if (fd_ >= 0) ::close(fd_);
 }
 
 void MeshInput::fail_at_line(const std::string& what) const {
@@ -68,7 +49,7 @@ size_t MeshInput::fill(size_t need) {
     buffer_.resize(std::min(std::max(need, 2 * buffer_.size()), kMaxBufferBytes));
   while (end_ - begin_ < need && read_ < size_) {
     const size_t room = size_t(std::min<uint64_t>(buffer_.size() - end_, size_ - read_));
-    const ssize_t got = ::read(fd_, buffer_.data() + end_, room);
+    const ssize_t got = ::read(file_.fd(), buffer_.data() + end_, room);
     if (got < 0 && errno == EINTR) continue;
     if (got < 0) fail("cannot read the file (" + system_error_text() + ")");
     if (got == 0) {  // the file shrank while we read it: its end is here

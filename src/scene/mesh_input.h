@@ -9,6 +9,8 @@
 #include <string_view>
 #include <vector>
 
+#include "core/input_file.h"
+
 namespace inkline {
 
 class MeshInput {
@@ -17,7 +19,6 @@ class MeshInput {
   /// but a regular file (a folder, a FIFO, a device: opened without waiting for a writer),
   /// and for an empty file or one larger than limits::kMaxMeshFileBytes.
   explicit MeshInput(std::string path);
-  ~MeshInput();
   MeshInput(const MeshInput&) = delete;
   MeshInput& operator=(const MeshInput&) = delete;
 
@@ -57,7 +58,7 @@ class MeshInput {
   size_t fill(size_t need);
 
   std::string path_;
-  int fd_ = -1;
+  InputFile file_;
   uint64_t size_ = 0;      // [bytes] as opened (lowered if the file shrinks while read)
   uint64_t consumed_ = 0;  // [bytes] handed out
   uint64_t read_ = 0;      // [bytes] read from the file into the buffer
