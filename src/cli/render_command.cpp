@@ -220,20 +220,23 @@ void check_scene_outputs(const Scene& scene, const RenderArgs& args) {
   }
 }
 
-// The images the frames need fit the OpenGL's largest image side (queried: 16384 px with
+// The images the frames draw with OpenGL fit its largest image side (queried: 16384 px with
 // Debian 12's OSMesa), checked before anything is drawn so that the message names the scene.
+// A scene that needs no OpenGL renderer (exact visibility, no hatching) makes no context.
 void check_image_sizes(const Scene& scene, const FrameOptions& opt) {
+  const RendererNeeds needs = renderer_needs(opt);
+  if (!needs.id_image && !needs.shading) return;
   const int limit = shared_gl_context().max_size();
   const Camera& cam = scene.camera;
   const int id_w = std::max(1, int(std::lround(cam.width * opt.id_scale)));
   const int id_h = std::max(1, int(std::lround(cam.height * opt.id_scale)));
   const auto size = [](int w, int h) { return std::to_string(w) + "x" + std::to_string(h) + " px"; };
-  if (std::max(id_w, id_h) > limit)
+  if (needs.id_image && std::max(id_w, id_h) > limit)
     throw InputError(scene.source, "the ID image would be " + size(id_w, id_h) + " (id-scale " +
                                        format_number(opt.id_scale) + " × size " + size(cam.width, cam.height) +
                                        "), more than the OpenGL limit of " + std::to_string(limit) +
                                        " px a side: lower the size or the id-scale");
-  if (opt.hatch.enabled && std::max(cam.width, cam.height) > limit)
+  if (needs.shading && std::max(cam.width, cam.height) > limit)
     throw InputError(scene.source, "hatching draws tone images of the output size " + size(cam.width, cam.height) +
                                        ", more than the OpenGL limit of " + std::to_string(limit) + " px a side");
 }
