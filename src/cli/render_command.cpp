@@ -224,6 +224,9 @@ void check_scene_outputs(const Scene& scene, const RenderArgs& args) {
 // Debian 12's OSMesa), checked before anything is drawn so that the message names the scene.
 // A scene that needs no OpenGL renderer (exact visibility, no hatching) makes no context.
 void check_image_sizes(const Scene& scene, const FrameOptions& opt) {
+  if (opt.link.mode == LinkMode::Particles && opt.visibility_mode == VisibilityMode::Exact)
+    throw InputError(scene.source, "'--linking particles' links the ID image's particles: it needs "
+                                   "'--visibility id'");
   const RendererNeeds needs = renderer_needs(opt);
   if (!needs.id_image && !needs.shading) return;
   const int limit = shared_gl_context().max_size();

@@ -15,6 +15,11 @@ struct Path {
   bool closed = false;
   EdgeKind kind = EdgeKind::None;  // union of the kinds of its segments
   uint32_t mesh = 0;               // scene mesh index (MeshGeometry::edge_mesh of its edges)
+  /// The periodic pattern's phase at each point, unwrapped (increasing along the path)
+  /// [output px]; a closed path has one more, at its return to the first point. Set by the
+  /// silhouette particles (src/particles/) in a coherent sequence; empty: the stroke seeds
+  /// its own phase from its first point.
+  std::vector<double> phase;
 };
 
 }  // namespace inkline

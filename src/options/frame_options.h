@@ -8,6 +8,7 @@
 #include "options/detect_options.h"
 #include "options/hatch_options.h"
 #include "options/link_options.h"
+#include "options/particle_options.h"
 #include "options/style.h"
 #include "options/visibility_options.h"
 
@@ -22,6 +23,9 @@ struct FrameOptions {
   ExactVisibilityOptions exact;
   /// Overlap correction + linking of the visible segments into paths (hybrid §5.2–5.3).
   LinkOptions link;
+  /// Silhouette particles (Bourdev): in a sequence, periodic strokes keep their phase from
+  /// frame to frame; their particles, linked into strokes, are then the frame's paths.
+  ParticleOptions particles;
   double line_width_px = 1.5;  // pen width of the plain line strokes [output px]
   bool color_paths = false;    // plain line strokes: each path in its own colour (path_colour)
   /// Stylize (hybrid §6): styles per mesh and kind; disabled = the plain line strokes above.

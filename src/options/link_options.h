@@ -9,6 +9,9 @@ namespace inkline {
 enum class LinkMode {
   Hybrid,  // §5.2 overlap correction, then §5.3 image-space linking (CHECK-MATCH)
   Naive,   // the straw man (Bourdev §2.1): chain segments whose edges meet at a mesh vertex
+  /// Bourdev §6.4: the ID image's silhouette particles linked into strokes (needs the ID
+  /// image), each stroke's polyline from its particles' averaged ends.
+  Particles,
 };
 
 struct LinkOptions {
@@ -33,10 +36,10 @@ struct LinkOptions {
   double smooth_px = 0.0;  // [output px]
 };
 
-/// "hybrid" or "naive".
+/// "hybrid", "naive" or "particles".
 const char* to_string(LinkMode m);
 
-/// Parses "hybrid" or "naive"; returns false for anything else.
+/// Parses "hybrid", "naive" or "particles"; returns false for anything else.
 bool parse_link_mode(const char* text, LinkMode& out);
 
 }  // namespace inkline

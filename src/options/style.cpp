@@ -1,12 +1,21 @@
 #include "options/style.h"
 
+#include <cmath>
+
 #include "core/errors.h"
+#include "core/math.h"
 
 namespace inkline {
 
 bool Style::needs_resampling() const {
   return taper == TaperMode::Inside || flare != FlareMode::None || wiggle_amplitude_px > 0.0 ||
          wiggle_width > 0.0 || depth_cue > 0.0;
+}
+
+double Style::pattern_period_px() const {
+  if (dash_period_px > 0.0) return dash_period_px;
+  if (wiggles() && wiggle_period_px > 0.0) return wiggle_period_px;
+  return 0.0;
 }
 
 const Style& KindStyles::for_kind(EdgeKind k) const {
@@ -19,6 +28,18 @@ const Style& KindStyles::for_kind(EdgeKind k) const {
 const Style& StyleOptions::style_for(uint32_t mesh, EdgeKind kind) const {
   const auto it = per_mesh.find(mesh);
   return (it == per_mesh.end() ? styles : it->second).for_kind(kind);
+}
+
+bool StyleOptions::any_periodic() const {
+  auto periodic = [](const KindStyles& k) {
+    return k.silhouette.pattern_period_px() > 0.0 || k.border.pattern_period_px() > 0.0 ||
+           k.crease.pattern_period_px() > 0.0;
+  };
+  if (!enabled) return false;
+  if (periodic(styles)) return true;
+  for (const auto& [mesh, k] : per_mesh)
+    if (periodic(k)) return true;
+  return false;
 }
 
 namespace {
@@ -86,12 +107,37 @@ KindStyles technical() {
   return k;
 }
 
+KindStyles dashed() {
+  // Dashes for a coherent animation (Bourdev): centerline dashes of period 16 px, half on.
+  Style s;
+  s.mode = StrokeMode::Centerline;
+  s.width_px = 1.5;
+  s.dash_period_px = 16.0;
+  s.dash_on = 0.5;
+  return KindStyles::all(s);
+}
+
+KindStyles sine() {
+  // The paper's sine-wave stroke (Bourdev Fig. 8): the centerline displaced by
+  // amplitude × sin(2π phase / period) along its normal.
+  Style s;
+  s.mode = StrokeMode::Centerline;
+  s.width_px = 1.2;
+  s.wiggle_amplitude_px = 3.0;
+  s.wiggle_period_px = 24.0;
+  constexpr int kSamples = 64;
+  for (int i = 0; i < kSamples; ++i)
+    s.wiggle_pattern.push_back({std::sin(2.0 * kPi * i / kSamples), 0.0});
+  return KindStyles::all(s);
+}
+
 /// The presets, in the order --help and the docs list them: the one list of their names.
 struct Preset {
   const char* name;
   KindStyles (*make)();
 };
-constexpr Preset kPresets[] = {{"ink", ink}, {"brush", brush}, {"sketchy", sketchy}, {"technical", technical}};
+constexpr Preset kPresets[] = {{"ink", ink}, {"brush", brush}, {"sketchy", sketchy}, {"technical", technical},
+                             {"dashed", dashed}, {"sine", sine}};
 
 }  // namespace
 

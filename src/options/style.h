@@ -58,6 +58,12 @@ struct Style {
   std::string wiggle_file;           // pattern file (docs/styles.md); empty = procedural
   std::vector<glm::dvec2> wiggle_pattern;  // (d, w) samples over one period, |d|, |w| <= 1
 
+  /// Dashes (a periodic pattern, Bourdev §4): the stroke is cut into dashes of
+  /// dash_on × dash_period_px every dash_period_px of arc length, each drawn as its own
+  /// stroke, so that the pattern's phase is in the file.
+  double dash_period_px = 0.0;  // [output px]; 0 = a solid line
+  double dash_on = 0.5;         // [1], share of each period drawn, in (0, 1)
+
   /// Alpha fade: opacity falls linearly along the stroke from 1 to 1 - alpha_fade.
   double alpha_fade = 0.0;  // [1], 0 .. 1
 
@@ -77,6 +83,12 @@ struct Style {
 
   /// Whether any operation needs the stroke resampled to max_spacing_px.
   bool needs_resampling() const;
+  /// Whether the style draws a wiggle.
+  bool wiggles() const { return wiggle_amplitude_px > 0.0 || wiggle_width > 0.0; }
+  /// The period of its periodic pattern, whose phase silhouette particles carry from frame
+  /// to frame [output px]: the dashes', else the wiggle's; 0 when it has none. (A style with
+  /// both keeps the dashes' phase; its wiggle then follows it only when the periods match.)
+  double pattern_period_px() const;
   /// Whether the opacity varies along the stroke (fade or texture: the stroke is cut into bands).
   bool has_bands() const { return alpha_fade > 0.0 || !texture_alpha.empty(); }
 };
@@ -101,10 +113,12 @@ struct StyleOptions {
   bool clean_outlines = false;
 
   const Style& style_for(uint32_t mesh, EdgeKind kind) const;
+  /// Whether any style in use has a periodic pattern (pattern_period_px() > 0).
+  bool any_periodic() const;
 };
 
 /// The names --style and <style preset> take, from the one list of presets: "ink", "brush",
-/// "sketchy", "technical".
+/// "sketchy", "technical", "dashed", "sine".
 const std::vector<std::string>& style_preset_names();
 /// The same names joined for messages: "ink, brush, sketchy, technical".
 std::string style_preset_list();

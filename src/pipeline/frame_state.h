@@ -4,6 +4,7 @@
 // the next one, so every frame is a pure function of its inputs and of this.
 #include <optional>
 
+#include "particles/particles.h"
 #include "stylize/style_frame.h"
 
 namespace inkline {
@@ -12,6 +13,11 @@ struct FrameState {
   /// The distance cue's reference D_i (hybrid paper §6.2.3): the cues of the animation's
   /// first frame. None: a still, or a sequence's first frame, which is its own reference.
   std::optional<StyleFrame> first_cues;
+  /// Whether the frame is one of a sequence (the only frames that carry phases).
+  bool sequence = false;
+  /// The silhouette particles of the frame before, with their phases (Bourdev §6): what
+  /// periodic strokes keep their phase from. Empty for a sequence's first frame.
+  ParticleState particles;
 };
 
 }  // namespace inkline

@@ -3,6 +3,7 @@
 #include "hatch/hatch_frame.h"
 #include "link/make_paths.h"
 #include "link/path_stats.h"
+#include "particles/particle_paths.h"
 #include "silhouette/detect_edges.h"
 #include "stylize/style_frame.h"
 #include "stylize/stylize_paths.h"
@@ -32,6 +33,27 @@ VisibleSegments find_visible(const MeshGeometry& g, SceneRenderers& renderers, c
   return v;
 }
 
+// The period of the pattern each mesh and kind is drawn with.
+PeriodOf period_of(const StyleOptions& style) {
+  return [&style](uint32_t mesh, EdgeKind kind) { return style.style_for(mesh, kind).pattern_period_px(); };
+}
+
+void add_particle_counts(FrameStats& st, const ParticlePaths& pp) {
+  const double n = double(pp.particles);
+  st.add_count("particles.count", n);
+  st.add_count("particles.phase_from_previous", n > 0 ? double(pp.carried + pp.propagated) / n : 0.0);
+  st.add_count("particles.carried", double(pp.carried));
+  st.add_count("particles.propagated", double(pp.propagated));
+  st.add_count("particles.phase_change_px", pp.phase_change_px);
+  st.add_count("particles.period_px.mean", pp.period_mean_px);
+  st.add_count("particles.period_px.spread", pp.period_spread_px);
+  st.add_count("particles.short_dropped", double(pp.short_dropped));
+  st.add_count("particles.short_length_px", pp.short_length_px);
+  st.add_count("particles.claimed", double(pp.claimed));
+  st.add_count("particles.links_fast", double(pp.fast_links));
+  st.add_count("particles.links_weighted", double(pp.weighted_links));
+}
+
 void add_counts(FrameStats& st, const MeshGeometry& g, const DetectedEdges& detected,
                 const VisibleSegments& visible, const LinkedPaths& linked) {
   st.add_count("faces", double(g.n_faces()));
@@ -55,6 +77,10 @@ void add_counts(FrameStats& st, const MeshGeometry& g, const DetectedEdges& dete
 
 }  // namespace
 
+bool uses_particles(const FrameOptions& opt, const FrameState& state) {
+  return state.sequence && opt.particles.coherence && opt.style.any_periodic();
+}
+
 FrameResult render_frame(const MeshGeometry& g, const Camera& cam, const FrameOptions& opt,
                          SceneRenderers& renderers, int frame_number, const FrameState& state) {
   FrameResult out;
@@ -73,14 +99,28 @@ FrameResult render_frame(const MeshGeometry& g, const Camera& cam, const FrameOp
 
   t.restart();  // overlap correction + linking (or the naive chaining)
   const bool has_ids = opt.visibility_mode == VisibilityMode::IdImage;
-  LinkedPaths linked = make_paths(visible.segments, g, has_ids ? &id_image : nullptr,
-                                  detected.features, opt.link);
+  out.state = state;
+  LinkedPaths linked;
+  const bool particle_strokes = has_ids && opt.link.mode == LinkMode::Particles;
+  if (!particle_strokes)
+    linked = make_paths(visible.segments, g, has_ids ? &id_image : nullptr, detected.features, opt.link);
+  out.state.particles = {};
+  if (particle_strokes || uses_particles(opt, state)) {  // Bourdev §6: particles, phases
+    const ParticleState none;
+    ParticlePaths pp = particle_paths(has_ids ? &id_image : nullptr, visible.segments, g, cam,
+                                      detected.features, period_of(opt.style),
+                                      uses_particles(opt, state) ? state.particles : none, opt.particles,
+                                      particle_strokes ? nullptr : &linked.paths);
+    st.add_ms(pp.ms);
+    add_particle_counts(st, pp);
+    if (particle_strokes) linked.paths = std::move(pp.paths);
+    if (uses_particles(opt, state)) out.state.particles = std::move(pp.state);
+  }
   st.add_ms("link", t.ms());
 
   t.restart();  // the lines layer: plain pen strokes, or the chosen styles (hybrid §6)
   Layer lines = make_layer(LayerKind::Lines, "lines");
   lines.edges = opt.detect.kinds;
-  out.state = state;
   if (opt.style.enabled) {
     const StyleFrame cues = style_frame(g, cam);
     if (!out.state.first_cues) out.state.first_cues = cues;  // a first frame is its own reference

@@ -27,6 +27,12 @@ struct FrameResult {
   FrameState state;  // what this frame hands to the next
 };
 
+/// Whether a frame drawn with opt and handed state links silhouette particles (Bourdev §6)
+/// to carry the phase of periodic strokes: a frame of a sequence, with coherence on and a
+/// periodic style. The paths then take their phases from the particles, which hand them on
+/// to the next frame.
+bool uses_particles(const FrameOptions& opt, const FrameState& state);
+
 /// Renders one frame of g seen by cam (near/far set) with the options opt, drawing with
 /// renderers, which must have been made from g for what opt needs (renderer_needs(opt);
 /// InternalError otherwise) and hold g as it is now (SceneRenderers::move_to). state: what

@@ -51,6 +51,7 @@ Sequence::Sequence(const Scene& scene, const PreparedScene& prepared, const Fram
     camera_.near_plane = scene.camera.near_plane;
     camera_.far_plane = scene.camera.far_plane;
   }
+  state_.sequence = true;
   if (opt_.style.enabled) {  // the distance cue's reference: the timeline's first frame
     const animate::FramePose first = pose(plan_.timeline.first);
     const MeshGeometry g = first.meshes_move ? animate::pose_geometry(rest_, first.motion) : rest_;
@@ -91,6 +92,7 @@ FrameResult Sequence::render(int frame, SceneRenderers& renderers) {
   opt.light_dir = p.light_dir;
   const double pose_ms = t.ms();
   FrameResult r = render_frame(g, cam, opt, renderers, frame, state_);
+  state_ = r.state;  // frames are rendered in order: each hands on to the next
   r.stats.ms.insert(r.stats.ms.begin(), {"pose", pose_ms});
   return r;
 }

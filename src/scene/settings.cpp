@@ -329,9 +329,11 @@ std::vector<Setting<Scene>> make_scene_settings() {
                          [](auto& s) -> auto& { return s.frame.style.clean_outlines; }));
 
   // <link>
-  t.push_back(choice<S>({"link", "mode", "--linking", kLinking}, {"hybrid", "naive"},
+  t.push_back(choice<S>({"link", "mode", "--linking", kLinking}, {"hybrid", "naive", "particles"},
                         "hybrid: overlap correction and CHECK-MATCH linking; naive: the straw man "
-                        "(edges chained at mesh vertices, for comparison)",
+                        "(edges chained at mesh vertices, for comparison); particles: the ID "
+                        "image's silhouette particles linked into strokes (Bourdev §6.4; needs "
+                        "--visibility id)",
                         [](auto& s) -> auto& { return s.frame.link.mode; },
                         [](const string& w) { LinkMode m = LinkMode::Hybrid; parse_link_mode(w.c_str(), m); return m; },
                         [](LinkMode m) { return to_string(m); }));
@@ -430,6 +432,30 @@ std::vector<Setting<Scene>> make_scene_settings() {
   t.push_back(number<S>({"animation", "light-turn", "--light-turn", kAnimation}, turn, "degrees",
                         "the light turns about the up axis like a turntable",
                         [](auto& s) -> auto& { return s.animation.light_turn_deg; }));
+  t.push_back(choice<S>({"animation", "coherence", "--coherence", kAnimation}, {"on", "off"},
+                        "on: periodic strokes (dashes, wiggles) keep their phase from frame to "
+                        "frame (silhouette particles, Bourdev); off: each frame starts every "
+                        "stroke's pattern anew, seeded by its first point",
+                        [](auto& s) -> auto& { return s.frame.particles.coherence; },
+                        [](const string& w) { return w == "on"; },
+                        [](bool on) { return on ? "on" : "off"; }));
+  t.push_back(choice<S>({"animation", "stretching", "--stretching", kAnimation}, {"on", "off"},
+                        "off: a periodic stroke keeps its period on screen (arc-length "
+                        "coherence); on: its period stretches to keep its phases in place "
+                        "(temporal coherence), returning to the style's at the elasticity's pace",
+                        [](auto& s) -> auto& { return s.frame.particles.stretching; },
+                        [](const string& w) { return w == "on"; },
+                        [](bool on) { return on ? "on" : "off"; }));
+  t.push_back(number<S>({"animation", "elasticity", "--elasticity", kAnimation}, Range{0.0, 1.0, false, true}, "",
+                        "stretching strokes: the weight of arc-length against temporal "
+                        "coherence each frame (0: the phases never move, near 1: the period "
+                        "returns to the style's at once)",
+                        [](auto& s) -> auto& { return s.frame.particles.elasticity; }));
+  t.push_back(number<S>({"animation", "min-particle", "--min-particle", kAnimation}, px1000, "px",
+                        "coherent periodic strokes: silhouette particles shorter than this are "
+                        "not drawn (the paper's cure for parasite strokes; it also drops small "
+                        "details)",
+                        [](auto& s) -> auto& { return s.frame.particles.min_particle_px; }));
   t.push_back(boolean<S>({"output", "animate", "--animate", kAnimation},
                          "a sequence into one .svg (no ####) is one SVG that plays the frames in "
                          "turn, looping",
@@ -635,6 +661,13 @@ std::vector<Setting<Style>> make_style_settings() {
     s.set = [set](St& st, const string& text, const Complain& c) { set(st, text, c), st.wiggle_pattern.clear(); };
     t.push_back(std::move(s));
   }
+  t.push_back(number<St>({"style", "dash-period", "", ""}, Range{0.0, kInf}, "px",
+                         "dashes: one every this much arc length (0: a solid line); their phase "
+                         "is carried from frame to frame in a sequence",
+                         [](auto& s) -> auto& { return s.dash_period_px; }));
+  t.push_back(number<St>({"style", "dash-on", "", ""}, Range{0.0, 1.0, true, true}, "",
+                         "share of each dash period that is drawn",
+                         [](auto& s) -> auto& { return s.dash_on; }));
   t.push_back(number<St>({"style", "alpha-fade", "", ""}, Range{0.0, 1.0}, "",
                          "opacity falls along the stroke from 1 to 1 − this",
                          [](auto& s) -> auto& { return s.alpha_fade; }));

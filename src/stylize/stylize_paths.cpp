@@ -82,6 +82,74 @@ std::vector<size_t> split_bands(std::vector<glm::dvec2>& p, std::vector<A>& attr
   return starts;
 }
 
+// The phase at each arc length s of a line whose shape is the path's (resampled, repeated
+// points dropped): the path's own phases, linear in arc length between its points.
+std::vector<double> path_phase_at(const Path& path, const std::vector<double>& s) {
+  std::vector<glm::dvec2> q = path.points;
+  if (path.closed) q.push_back(q[0]);
+  const std::vector<double> sq = arc_lengths(q);
+  std::vector<double> out(s.size());
+  size_t j = 0;
+  for (size_t i = 0; i < s.size(); ++i) {
+    while (j + 2 < sq.size() && sq[j + 1] < s[i]) ++j;
+    const double len = sq[j + 1] - sq[j];
+    const double f = len > 0.0 ? std::clamp((s[i] - sq[j]) / len, 0.0, 1.0) : 0.0;
+    out[i] = path.phase[j] + (path.phase[j + 1] - path.phase[j]) * f;
+  }
+  return out;
+}
+
+// Dashes: inserts a vertex (the point, and the attribute when attr is not empty) wherever
+// the phase crosses a dash's beginning or end, and returns the [first, last] vertex ranges
+// that are on. A dash is centred on each multiple of the period (phases within
+// ± on × period / 2 of it), so that the pattern reads the same both ways along a line (the
+// particles' phases are read either way, particles/path_phase.h). phi increases along p.
+template <typename A>
+std::vector<std::pair<size_t, size_t>> split_dashes(std::vector<glm::dvec2>& p, std::vector<A>& attr,
+                                                    std::vector<double>& phi, double period, double on) {
+  const bool has_attr = !attr.empty();
+  const double half_on = on * period * 0.5;
+  auto is_on = [&](double a, double b) {  // the piece between phases a < b
+    const double m = (a + b) * 0.5 + half_on;
+    return m - std::floor(m / period) * period < 2.0 * half_on;
+  };
+  std::vector<glm::dvec2> np{p[0]};
+  std::vector<A> na;
+  if (has_attr) na.push_back(attr[0]);
+  std::vector<double> nphi{phi[0]};
+  for (size_t i = 1; i < p.size(); ++i) {
+    const double a = phi[i - 1], b = phi[i];
+    if (b > a) {
+      // Dash boundaries strictly inside (a, b), in order.
+      for (double k = std::floor(a / period); k * period - half_on < b; k += 1.0)
+        for (double x : {k * period - half_on, k * period + half_on}) {
+          if (!(x > a && x < b)) continue;
+          const double t = (x - a) / (b - a);
+          np.push_back(p[i - 1] + (p[i] - p[i - 1]) * t);
+          if (has_attr) na.push_back(attr[i - 1] + (attr[i] - attr[i - 1]) * t);
+          nphi.push_back(x);
+        }
+    }
+    np.push_back(p[i]);
+    if (has_attr) na.push_back(attr[i]);
+    nphi.push_back(b);
+  }
+  p = std::move(np);
+  phi = std::move(nphi);
+  if (has_attr) attr = std::move(na);
+  std::vector<std::pair<size_t, size_t>> pieces;
+  for (size_t i = 1; i < p.size(); ++i) {
+    if (!(phi[i] > phi[i - 1]) || !is_on(phi[i - 1], phi[i])) continue;
+    if (!pieces.empty() && pieces.back().second == i - 1) pieces.back().second = i;
+    else pieces.emplace_back(i - 1, i);
+  }
+  return pieces;
+}
+
+/// The wiggle's seed in a coherent sequence: one for every stroke, so that the pattern
+/// depends on the phase the particles carry and not on where a stroke starts.
+constexpr uint64_t kCoherentPatternSeed = 0x9e3779b97f4a7c15ull;
+
 }  // namespace
 
 uint64_t stroke_seed(glm::dvec2 p) {
@@ -142,15 +210,29 @@ void stylize_path(const Path& path, const Style& style, const MeshCue* cue,
   };
 
   // Wiggle: move along the vertex normals, vary the width.
+  // The pattern's phase at each point: the particles' (a coherent sequence), else the arc
+  // length from a place in the pattern seeded by the stroke's first point.
+  const bool coherent = !path.phase.empty();
+  const double pattern_period = style.pattern_period_px();
+  std::vector<double> phi;
+  if (coherent) {
+    phi = path_phase_at(path, s);
+  } else if (pattern_period > 0.0) {
+    SplitMix64 rng(stroke_seed(path.points[0]));
+    const double start = pattern_period * rng.uniform01();
+    phi.resize(n);
+    for (size_t i = 0; i < n; ++i) phi[i] = start + s[i];
+  }
+
   std::vector<double> wiggle_w(n, 1.0);
-  const bool wiggles = style.wiggle_amplitude_px > 0.0 || style.wiggle_width > 0.0;
+  const bool wiggles = style.wiggles();
   if (wiggles && style.wiggle_period_px > 0.0) {
     double period = style.wiggle_period_px;
-    if (closed) period = length / std::max(1.0, std::round(length / period));  // seamless ring
-    const uint64_t seed = stroke_seed(path.points[0]);
+    if (closed && !coherent) period = length / std::max(1.0, std::round(length / period));  // seamless ring
+    const uint64_t seed = coherent ? kCoherentPatternSeed : stroke_seed(path.points[0]);
     const std::vector<glm::dvec2> normals = unring(vertex_normals(ring(p), closed));
     for (size_t i = 0; i < n; ++i) {
-      const glm::dvec2 dw = wiggle_at(style, seed, s[i], period);
+      const glm::dvec2 dw = wiggle_at(style, seed, coherent ? phi[i] : s[i], period);
       p[i] += normals[i] * (style.wiggle_amplitude_px * dw.x);
       wiggle_w[i] = std::max(0.0, 1.0 + style.wiggle_width * dw.y);
     }
@@ -182,20 +264,25 @@ void stylize_path(const Path& path, const Style& style, const MeshCue* cue,
     const glm::dvec2 d0 = glm::normalize(p[1] - p[0]), d1 = glm::normalize(p[n - 1] - p[n - 2]);
     std::vector<glm::dvec2> np;
     std::vector<double> nw;
+    std::vector<double> nphi;
     for (int j = k; j >= 1; --j) {
       const double e = ext * j / k;
       np.push_back(p[0] - d0 * e);
       nw.push_back(width[0] * taper_extend_factor(e, ext));
+      if (!phi.empty()) nphi.push_back(phi[0] - e);
     }
     np.insert(np.end(), p.begin(), p.end());
     nw.insert(nw.end(), width.begin(), width.end());
+    nphi.insert(nphi.end(), phi.begin(), phi.end());
     for (int j = 1; j <= k; ++j) {
       const double e = ext * j / k;
       np.push_back(p[n - 1] + d1 * e);
       nw.push_back(width[n - 1] * taper_extend_factor(e, ext));
+      if (!phi.empty()) nphi.push_back(phi[n - 1] + e);
     }
     p = std::move(np);
     width = std::move(nw);
+    if (!phi.empty()) phi = std::move(nphi);
   }
 
   const double total = arc_lengths(p).back();
@@ -217,6 +304,21 @@ void stylize_path(const Path& path, const Style& style, const MeshCue* cue,
     proto.width = style.width_px * distance * depth_sum / double(n);
     const bool smooth = wiggles;  // a wiggled line is drawn as a smooth Bézier chain
     std::vector<double> none;
+    if (style.dash_period_px > 0.0) {  // each dash its own stroke; opacity by where it lies
+      const double total_s = arc_lengths(p).back();
+      const auto pieces = split_dashes(p, none, phi, style.dash_period_px, style.dash_on);
+      const std::vector<double> sp = arc_lengths(p);
+      for (const auto& [i0, i1] : pieces) {
+        Stroke st = proto;
+        const double t = total_s > 0.0 ? (sp[i0] + sp[i1]) * 0.5 / total_s : 0.0;
+        st.color.a = style.color.a * (1.0 - style.alpha_fade * t) * sample_profile(style.texture_alpha, t);
+        std::vector<glm::dvec2> piece(p.begin() + ptrdiff_t(i0), p.begin() + ptrdiff_t(i1) + 1);
+        st.cubic = smooth;
+        st.points = smooth ? catmull_rom(piece, false) : std::move(piece);
+        out.push_back(std::move(st));
+      }
+      return;
+    }
     std::vector<size_t> starts{0, p.size() - 1};
     if (bands > 1) starts = split_bands(p, none, bands);
     for (int b = 0; b + 1 < int(starts.size()); ++b) {
@@ -247,6 +349,22 @@ void stylize_path(const Path& path, const Style& style, const MeshCue* cue,
     r = ribs(p, half, false, style.miter_limit);
   }
   std::vector<size_t> starts{0, p.size() - 1};
+  if (style.dash_period_px > 0.0) {  // each dash its own polygon, opaque as the style
+    for (const auto& [i0, i1] : split_dashes(p, r, phi, style.dash_period_px, style.dash_on)) {
+      std::vector<glm::dvec2> left, right;
+      for (size_t i = i0; i <= i1; ++i) left.push_back(p[i] + r[i]), right.push_back(p[i] - r[i]);
+      std::vector<std::vector<glm::dvec2>> polys;
+      if (clean) polys = clean_outline(left, right);
+      else polys.push_back(outline_polygon(left, right));
+      for (auto& poly : polys) {
+        if (poly.size() < 3) continue;
+        Stroke st = proto;
+        st.points = std::move(poly);
+        out.push_back(std::move(st));
+      }
+    }
+    return;
+  }
   if (bands > 1) starts = split_bands(p, r, bands);
   for (int b = 0; b + 1 < int(starts.size()); ++b) {
     std::vector<glm::dvec2> left, right;

@@ -107,22 +107,35 @@ double distance_to_polyline(const std::vector<glm::dvec2>& l, glm::dvec2 q) {
   return best;
 }
 
+// The largest distance from any sample of one set of lines to the other set.
+double one_way(const std::vector<std::vector<glm::dvec2>>& from, const std::vector<std::vector<glm::dvec2>>& to) {
+  double worst = 0.0;
+  for (const auto& line : from)
+    for (glm::dvec2 q : line) {
+      double best = 1e300;
+      for (const auto& other : to) best = std::min(best, distance_to_polyline(other, q));
+      worst = std::max(worst, best);
+    }
+  return worst;
+}
+
+std::vector<std::vector<glm::dvec2>> sampled(const std::vector<Stroke>& strokes) {
+  std::vector<std::vector<glm::dvec2>> out;
+  for (const Stroke& s : strokes) out.push_back(samples(s));
+  return out;
+}
+
+double length(const std::vector<std::vector<glm::dvec2>>& lines) {
+  double sum = 0.0;
+  for (const auto& l : lines)
+    for (size_t i = 1; i < l.size(); ++i) sum += glm::length(l[i] - l[i - 1]);
+  return sum;
+}
+
 // The largest distance from any sample of one set of lines to the other set (both ways),
 // the vector-diff check computed on the stroke geometry.
 double hausdorff(const std::vector<Stroke>& a, const std::vector<Stroke>& b) {
-  std::vector<std::vector<glm::dvec2>> la, lb;
-  for (const Stroke& s : a) la.push_back(samples(s));
-  for (const Stroke& s : b) lb.push_back(samples(s));
-  auto one_way = [](const auto& from, const auto& to) {
-    double worst = 0.0;
-    for (const auto& line : from)
-      for (glm::dvec2 q : line) {
-        double best = 1e300;
-        for (const auto& other : to) best = std::min(best, distance_to_polyline(other, q));
-        worst = std::max(worst, best);
-      }
-    return worst;
-  };
+  const auto la = sampled(a), lb = sampled(b);
   return std::max(one_way(la, lb), one_way(lb, la));
 }
 
@@ -156,7 +169,16 @@ void check_presets(const TestScene& s, const std::string& scene_name) {
       EXPECT_GT(c.stroked, 0);
       EXPECT_EQ(c.filled, 0);
       const double tol = opt.style.styles.silhouette.wiggle_amplitude_px + 0.5;
-      EXPECT_LE(hausdorff(strokes, plain.frame.find(LayerKind::Lines)->strokes), tol);
+      const auto& plain_strokes = plain.frame.find(LayerKind::Lines)->strokes;
+      if (const Style& st = opt.style.styles.silhouette; st.dash_period_px > 0.0) {
+        // Dashes lie on the plain lines and cover about dash_on of them (pieces of paths
+        // shorter than a period are all on or all off).
+        EXPECT_LE(one_way(sampled(strokes), sampled(plain_strokes)), tol);
+        const double share = length(sampled(strokes)) / length(sampled(plain_strokes));
+        EXPECT_NEAR(share, st.dash_on, 0.15);
+      } else {
+        EXPECT_LE(hausdorff(strokes, plain_strokes), tol);
+      }
     }
   }
 }

@@ -1,0 +1,54 @@
+#pragma once
+// Options of the silhouette particles (Bourdev, "Rendering Nonphotorealistic Strokes with
+// Temporal and Arc-Length Coherence", src/particles/): the phase of periodic strokes carried
+// from frame to frame. The paper gives no numbers for its thresholds; these are inkline's,
+// measured in docs/accuracy.md ("Coherence").
+
+#include <cstdint>
+
+namespace inkline {
+
+/// Where a particle's phase comes from in the frame after (§6.2).
+enum class PhaseCarry : uint8_t {
+  /// The paper's: the phase stays on the edge (at its beginning) while it is drawn, and only
+  /// an edge no longer drawn passes it to a successor found along its perpendicular. The
+  /// pattern then sticks to the surface, and slides along an outline the surface moves along
+  /// (a turntable's top and bottom outlines): docs/accuracy.md, "Coherence".
+  Edge,
+  /// inkline's: every particle takes the phase of the nearest particle of the frame before on
+  /// screen (same mesh and period, similar direction either way, within search_px): the
+  /// pattern holds still on screen where the outline does.
+  Image,
+};
+
+struct ParticleOptions {
+  /// Periodic strokes keep their phase from frame to frame in a sequence (a still has no
+  /// frame before). Off: every frame starts each stroke's pattern anew (seeded from its first
+  /// point), as before particles.
+  bool coherence = true;
+  PhaseCarry carry = PhaseCarry::Image;
+  /// §4: a non-stretching stroke keeps its period on screen (arc-length coherence, §6.5.1);
+  /// a stretching one lets it vary to keep the phase of its particles (§6.5.2).
+  bool stretching = false;
+  /// §6.5.2 weight of arc-length against temporal coherence in a stretching stroke: how fast
+  /// its period returns to the style's.
+  double elasticity = 0.5;  // [1], in [0, 1)
+  /// §6.2: how far the successor of a particle whose edge is no longer drawn is searched for
+  /// along the perpendicular from its middle, to either side.
+  double search_px = 3.0;  // [output px]
+  /// §6.2 "similar direction" of a phase recipient and §6.4 condition 6: directions at most
+  /// this far apart.
+  double similar_direction_deg = 45.0;  // [degrees]
+  /// §6.4 second pass: weights of conditions 4 (neighbours last frame), 5 (edges share a
+  /// vertex), 6 (similar directions), 7 (beginning pixel next to end pixel), and the
+  /// threshold their sum must reach. With these, two adjacent edges at a sharp angle (5 + 7)
+  /// are not linked, while a silhouette continuing on another edge (6 + 7, the paper's
+  /// semi-occluded edges of Fig. 2) is.
+  double weight_previous = 2.0, weight_adjacent_edges = 1.5, weight_direction = 2.0,
+         weight_pixels = 1.5;  // [1]
+  double link_threshold = 3.5;  // [1]
+  /// §7.2 "parasite" strokes: particles shorter than this are not drawn. 0 draws all.
+  double min_particle_px = 0.0;  // [output px]
+};
+
+}  // namespace inkline

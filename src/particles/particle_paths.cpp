@@ -1,0 +1,109 @@
+#include "particles/particle_paths.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/timer.h"
+#include "particles/link_particles.h"
+#include "particles/phase.h"
+#include "particles/propagate_phase.h"
+#include "particles/stroke_phase.h"
+
+namespace inkline {
+
+ParticlePaths particle_paths(const IdImage* img, const std::vector<Segment>& segments,
+                             const MeshGeometry& g, const Camera& cam,
+                             const std::vector<FeatureEdge>& features, const PeriodOf& period_of,
+                             const ParticleState& previous, const ParticleOptions& opt,
+                             std::vector<Path>* linked_paths) {
+  ParticlePaths out;
+  Timer t;
+  ParticleCover cover;
+  if (img) cover = cover_particles(*img, g, cam, features, period_of, opt);
+  else cover.particles = segment_particles(segments, g, cam, period_of, opt);
+  out.ms.emplace_back("particles.cover", t.ms());
+  out.particles = cover.particles.size();
+  out.short_dropped = cover.short_dropped;
+  out.short_length_px = cover.short_length_px;
+
+  t.restart();
+  const PropagatedPhases given = propagate_phase(cover, img, previous, opt);
+  out.carried = given.carried;
+  out.propagated = given.propagated;
+  out.ms.emplace_back("particles.phase", t.ms());
+
+  t.restart();
+  std::vector<Particle>& particles = cover.particles;
+  const StrokePhaseOptions sp{opt.stretching, opt.elasticity};
+  if (linked_paths) {
+    out.claimed = path_phase(*linked_paths, particles, period_of, sp, opt).claimed;
+    out.ms.emplace_back("particles.path_phase", t.ms());
+  } else {
+    const LinkedParticles linked = link_particles(particles, g, previous, opt);
+    out.fast_links = linked.fast_links;
+    out.weighted_links = linked.weighted_links;
+    out.ms.emplace_back("particles.link", t.ms());
+    t.restart();
+    out.paths.reserve(linked.strokes.size());
+    for (const ParticleStroke& s : linked.strokes) {
+      Path path = stroke_path(s, particles);
+      const double P = particles[s.particles[0]].period;
+      if (P > 0.0) path.phase = stroke_phase(s, path, particles, P, sp);
+      out.paths.push_back(std::move(path));
+    }
+    out.ms.emplace_back("particles.stroke_phase", t.ms());
+  }
+  t.restart();
+  // The period on screen, piece by piece.
+  double change_sum = 0.0, w_sum = 0.0, p_sum = 0.0, p2_sum = 0.0;
+  size_t changed = 0;
+  for (const Path& path : linked_paths ? *linked_paths : out.paths) {
+    if (path.phase.empty()) continue;
+    const double P = period_of(path.mesh, path.kind);
+    for (size_t v = 1; v < path.phase.size(); ++v) {
+      const double len = glm::length(path.points[v % path.points.size()] - path.points[v - 1]);
+      const double step = path.phase[v] - path.phase[v - 1];
+      if (!(len > 0.0 && step > 0.0)) continue;
+      const double local = P * len / step;
+      w_sum += len, p_sum += len * local, p2_sum += len * local * local;
+    }
+  }
+  for (const Particle& p : particles)
+    if (p.source == Particle::Source::Carried) {
+      change_sum += std::abs(phase::diff(p.phase_before, p.phase, p.period));
+      ++changed;
+    }
+  out.phase_change_px = changed ? change_sum / double(changed) : 0.0;
+  if (w_sum > 0.0) {
+    out.period_mean_px = p_sum / w_sum;
+    out.period_spread_px = std::sqrt(std::max(0.0, p2_sum / w_sum - out.period_mean_px * out.period_mean_px));
+  }
+
+  // What the next frame starts from: the particles (without their adjacency) and, per edge,
+  // the average of its particles' phases at its beginning.
+  for (Particle& p : particles) p.adjacent.clear(), p.adjacent.shrink_to_fit();
+  std::vector<uint32_t> order(particles.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = uint32_t(i);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](uint32_t a, uint32_t b) { return particles[a].edge < particles[b].edge; });
+  for (size_t i = 0; i < order.size();) {
+    const Particle& first = particles[order[i]];
+    std::vector<phase::Weighted> hs;
+    size_t j = i;
+    for (; j < order.size() && particles[order[j]].edge == first.edge; ++j) {
+      const Particle& p = particles[order[j]];
+      if (p.period == first.period && p.forward == first.forward && p.has_phase)
+        hs.push_back({phase::norm(p.phase - p.origin_offset_px, p.period), 1.0});
+    }
+    if (first.period > 0.0 && !hs.empty())
+      out.state.edge_phases.push_back({first.edge, first.forward, first.period, phase::avg(hs, first.period)});
+    i = j;
+  }
+  out.state.particles = std::move(particles);
+  for (const Path& path : linked_paths ? *linked_paths : out.paths)
+    if (!path.phase.empty()) out.state.paths.push_back(path);
+  out.ms.emplace_back("particles.state", t.ms());
+  return out;
+}
+
+}  // namespace inkline
