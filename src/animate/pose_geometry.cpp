@@ -81,12 +81,18 @@ MeshGeometry pose_geometry(const MeshGeometry& rest, const std::vector<glm::dmat
       const glm::dmat3 normal_matrix = glm::transpose(glm::inverse(glm::dmat3(*M)));
       g.face_normals[f] = glm::normalize(normal_matrix * g.face_normals[f]);
     }
+  bool angles_changed = false;
   for (size_t e = 0; e < g.edges.size(); ++e) {
     MeshEdge& edge = g.edges[e];
     if (edge.f1 == MeshEdge::kNoFace) continue;
     const glm::dmat4* M = motion_of(mesh_of_face(g, edge.f0));
-    if (M && !keeps_angles(*M)) edge.normal_cos = glm::dot(g.face_normals[edge.f0], g.face_normals[edge.f1]);
+    if (M && !keeps_angles(*M)) {
+      edge.normal_cos = glm::dot(g.face_normals[edge.f0], g.face_normals[edge.f1]);
+      angles_changed = true;
+    }
   }
+  // The edge index stays (the topology does not change); its sharpness order may not.
+  if (angles_changed && has_edge_index(g)) sort_by_sharpness(g);
   g.bbox_min = glm::dvec3(INFINITY);
   g.bbox_max = glm::dvec3(-INFINITY);
   for (const glm::dvec3& p : g.positions) g.bbox_min = glm::min(g.bbox_min, p), g.bbox_max = glm::max(g.bbox_max, p);

@@ -37,6 +37,7 @@ glm::dmat4 fit_transform(const Mesh& mesh) {
 void append_geometry(MeshGeometry& g, const Mesh& mesh, const glm::dmat4& to_world,
                      uint32_t mesh_index) {
   const uint32_t vbase = uint32_t(g.positions.size());
+  const size_t first_edge = g.edges.size();
   const bool flip = glm::determinant(glm::dmat3(to_world)) < 0.0;
   OpenMesh::FPropHandleT<bool> degenerate_prop;
   const bool has_degenerate = mesh.get_property_handle(degenerate_prop, "inkline:degenerate");
@@ -97,6 +98,7 @@ void append_geometry(MeshGeometry& g, const Mesh& mesh, const glm::dmat4& to_wor
     g.edges.push_back(e);
     g.edge_mesh.push_back(mesh_index);
   }
+  extend_edge_index(g, vbase, first_edge);  // the edges around each vertex, by sharpness
 }
 
 }  // namespace inkline

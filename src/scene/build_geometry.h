@@ -15,7 +15,7 @@ glm::dmat4 fit_transform(const Mesh& mesh);
 /// them with mesh_index. Faces marked "inkline:degenerate" are left out; faces OpenMesh
 /// marked non-manifold are kept as occluders but their edges are left out, as are edges
 /// that touch a left-out face (never reported as borders). A transform with negative
-/// determinant keeps the faces' outward orientation.
+/// determinant keeps the faces' outward orientation. Extends g.edge_index by the new edges.
 void append_geometry(MeshGeometry& g, const Mesh& mesh, const glm::dmat4& to_world,
                      uint32_t mesh_index);
 

@@ -1,0 +1,70 @@
+#include "core/mesh_geometry.h"
+
+#include <algorithm>
+
+namespace inkline {
+namespace {
+
+bool complete(const EdgeIndex& x, size_t n_vertices, size_t n_edges) {
+  const size_t offsets = x.vertex_edge_offsets.empty() && n_vertices == 0 ? 1 : x.vertex_edge_offsets.size();
+  return offsets == n_vertices + 1 && x.vertex_edges.size() == 2 * n_edges &&
+         x.by_sharpness.size() == n_edges;
+}
+
+// Sharper first; ties by index, so that the order is a function of the edges alone.
+auto sharper(const MeshGeometry& g) {
+  return [&g](uint32_t a, uint32_t b) {
+    const double ka = sharpness_key(g.edges[a]), kb = sharpness_key(g.edges[b]);
+    return ka < kb || (ka == kb && a < b);
+  };
+}
+
+// Adds the vertices from fv and the edges from fe to x, complete before them; false when a
+// new edge touches an old vertex (x is then left incomplete).
+bool extend(EdgeIndex& x, const MeshGeometry& g, size_t fv, size_t fe) {
+  const size_t nv = g.positions.size(), ne = g.n_edges();
+  std::vector<uint32_t> degree(nv - fv, 0);
+  for (size_t e = fe; e < ne; ++e) {
+    const MeshEdge& edge = g.edges[e];
+    if (edge.v0 < fv || edge.v1 < fv || edge.v0 >= nv || edge.v1 >= nv) return false;
+    ++degree[edge.v0 - fv], ++degree[edge.v1 - fv];
+  }
+  if (x.vertex_edge_offsets.empty()) x.vertex_edge_offsets.push_back(0);
+  for (size_t v = fv; v < nv; ++v) x.vertex_edge_offsets.push_back(x.vertex_edge_offsets.back() + degree[v - fv]);
+  x.vertex_edges.resize(2 * ne);
+  std::vector<uint32_t> next(x.vertex_edge_offsets.begin() + fv, x.vertex_edge_offsets.end() - 1);
+  for (size_t e = fe; e < ne; ++e) {  // by index, so each vertex's edges are too
+    x.vertex_edges[next[g.edges[e].v0 - fv]++] = uint32_t(e);
+    x.vertex_edges[next[g.edges[e].v1 - fv]++] = uint32_t(e);
+  }
+  const size_t old = x.by_sharpness.size();
+  for (size_t e = fe; e < ne; ++e) x.by_sharpness.push_back(uint32_t(e));
+  std::sort(x.by_sharpness.begin() + old, x.by_sharpness.end(), sharper(g));
+  std::inplace_merge(x.by_sharpness.begin(), x.by_sharpness.begin() + old, x.by_sharpness.end(), sharper(g));
+  return true;
+}
+
+}  // namespace
+
+bool has_edge_index(const MeshGeometry& g) {
+  return complete(g.edge_index, g.positions.size(), g.n_edges());
+}
+
+EdgeIndex make_edge_index(const MeshGeometry& g) {
+  EdgeIndex x;
+  if (!extend(x, g, 0, 0)) return {};  // an edge names a vertex g does not have
+  return x;
+}
+
+void extend_edge_index(MeshGeometry& g, size_t first_vertex, size_t first_edge) {
+  EdgeIndex& x = g.edge_index;
+  const bool before = first_vertex <= g.positions.size() && first_edge <= g.n_edges() &&
+                      complete(x, first_vertex, first_edge);
+  if (!before || !extend(x, g, first_vertex, first_edge)) x = make_edge_index(g);
+}
+
+void sort_by_sharpness(MeshGeometry& g) {
+  std::sort(g.edge_index.by_sharpness.begin(), g.edge_index.by_sharpness.end(), sharper(g));
+}
+
+}  // namespace inkline

@@ -1,0 +1,95 @@
+// The edge index of MeshGeometry: the edges around each vertex and the sharpness order,
+// made where the geometry is built, extended mesh by mesh, kept by posing.
+#include "core/mesh_geometry.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "animate/pose_geometry.h"
+#include "scene/build_geometry.h"
+#include "scene/procedural_mesh.h"
+#include "support/scenes.h"
+
+using namespace inkline;
+
+namespace {
+
+// Every edge in the rows of both its ends and nowhere else, each row by index; the sharpness
+// order a permutation sorted by (key, index).
+void expect_consistent(const MeshGeometry& g) {
+  ASSERT_TRUE(has_edge_index(g));
+  const EdgeIndex& x = g.edge_index;
+  std::vector<int> seen(g.n_edges(), 0);
+  for (size_t v = 0; v < g.positions.size(); ++v) {
+    ASSERT_LE(x.vertex_edge_offsets[v], x.vertex_edge_offsets[v + 1]);
+    for (uint32_t k = x.vertex_edge_offsets[v]; k < x.vertex_edge_offsets[v + 1]; ++k) {
+      const MeshEdge& e = g.edges[x.vertex_edges[k]];
+      EXPECT_TRUE(e.v0 == v || e.v1 == v) << "edge " << x.vertex_edges[k] << " at vertex " << v;
+      ++seen[x.vertex_edges[k]];
+      if (k > x.vertex_edge_offsets[v]) EXPECT_LT(x.vertex_edges[k - 1], x.vertex_edges[k]);
+    }
+  }
+  for (size_t e = 0; e < g.n_edges(); ++e) EXPECT_EQ(seen[e], 2) << e;
+  std::vector<uint32_t> sorted = x.by_sharpness;
+  std::sort(sorted.begin(), sorted.end());
+  for (size_t e = 0; e < sorted.size(); ++e) ASSERT_EQ(sorted[e], e);
+  for (size_t k = 1; k < x.by_sharpness.size(); ++k) {
+    const uint32_t a = x.by_sharpness[k - 1], b = x.by_sharpness[k];
+    const double ka = sharpness_key(g.edges[a]), kb = sharpness_key(g.edges[b]);
+    EXPECT_TRUE(ka < kb || (ka == kb && a < b)) << k;
+  }
+}
+
+}  // namespace
+
+TEST(edge_index, made_with_the_geometry_and_extended_mesh_by_mesh) {
+  const MeshGeometry g = test::geometry_of(
+      {{make_uv_sphere(0.5, 24, 12)}, {make_plane(1.0, 3), 1.0, {2, 0, 0}}, {make_cube(1.0), 0.5, {0, 2, 0}}});
+  expect_consistent(g);
+  // Extended mesh by mesh, it is what one made from scratch is.
+  const EdgeIndex whole = make_edge_index(g);
+  EXPECT_EQ(g.edge_index.vertex_edge_offsets, whole.vertex_edge_offsets);
+  EXPECT_EQ(g.edge_index.vertex_edges, whole.vertex_edges);
+  EXPECT_EQ(g.edge_index.by_sharpness, whole.by_sharpness);
+  // The plane's 12 border edges come first, then the cube's creases (90°).
+  for (size_t k = 0; k < 12; ++k) EXPECT_EQ(g.edges[g.edge_index.by_sharpness[k]].f1, MeshEdge::kNoFace);
+  EXPECT_NE(g.edges[g.edge_index.by_sharpness[12]].f1, MeshEdge::kNoFace);
+  EXPECT_NEAR(g.edges[g.edge_index.by_sharpness[12]].normal_cos, 0.0, 1e-12);
+  // 12 bytes an edge and 4 a vertex, and no more.
+  EXPECT_EQ(g.edge_index.vertex_edges.size() + g.edge_index.by_sharpness.size(), 3 * g.n_edges());
+  EXPECT_EQ(g.edge_index.vertex_edge_offsets.size(), g.positions.size() + 1);
+}
+
+TEST(edge_index, geometry_built_by_hand_has_none_until_made) {
+  MeshGeometry g = test::geometry_of({{make_cube(1.0)}});
+  g.edge_index = {};
+  EXPECT_FALSE(has_edge_index(g));
+  g.edge_index = make_edge_index(g);
+  expect_consistent(g);
+  extend_edge_index(g, 3, 5);  // not what the index was made for: made again whole
+  expect_consistent(g);
+  MeshGeometry empty;
+  EXPECT_TRUE(has_edge_index(empty));
+  MeshGeometry bad = g;
+  bad.edges[0].v1 = uint32_t(bad.positions.size());  // names a vertex g does not have
+  EXPECT_TRUE(make_edge_index(bad).by_sharpness.empty());
+}
+
+// Posing keeps the topology, so the index; a motion that changes the angles between normals
+// sorts the sharpness order again.
+TEST(edge_index, kept_by_posing) {
+  const MeshGeometry rest = test::geometry_of({{make_uv_sphere(0.5, 24, 12)}, {make_cube(1.0), 1.0, {3, 0, 0}}});
+  const MeshGeometry turned =
+      animate::pose_geometry(rest, {glm::rotate(glm::dmat4(1.0), 1.0, glm::dvec3(0, 0, 1)), glm::dmat4(1.0)});
+  EXPECT_EQ(turned.edge_index.vertex_edges, rest.edge_index.vertex_edges);
+  EXPECT_EQ(turned.edge_index.by_sharpness, rest.edge_index.by_sharpness);
+  const MeshGeometry squashed =
+      animate::pose_geometry(rest, {glm::scale(glm::dmat4(1.0), glm::dvec3(1, 1, 0.2)), glm::dmat4(1.0)});
+  expect_consistent(squashed);
+  EXPECT_EQ(squashed.edge_index.vertex_edges, rest.edge_index.vertex_edges);
+  EXPECT_NE(squashed.edge_index.by_sharpness, rest.edge_index.by_sharpness);
+  EXPECT_EQ(squashed.edge_index.by_sharpness, make_edge_index(squashed).by_sharpness);
+}
