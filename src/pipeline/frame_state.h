@@ -2,7 +2,9 @@
 // What one frame of a sequence hands to the next (docs/design.md, "Frame state"): the only
 // state that lives between frames. Stages never keep it; render_frame takes it and returns
 // the next one, so every frame is a pure function of its inputs and of this.
+#include <cstdint>
 #include <optional>
+#include <vector>
 
 #include "stylize/style_frame.h"
 
@@ -12,6 +14,7 @@ struct FrameState {
   /// The distance cue's reference D_i (hybrid paper §6.2.3): the cues of the animation's
   /// first frame. None: a still, or a sequence's first frame, which is its own reference.
   std::optional<StyleFrame> first_cues;
+  std::vector<uint32_t> silhouette_edges;  // last frame's silhouette edges (randomized detection's start)
 };
 
 }  // namespace inkline

@@ -65,8 +65,19 @@ FrameResult render_frame(const MeshGeometry& g, const Camera& cam, const FrameOp
   out.frame.height = cam.height;
   Timer t;
 
-  const DetectedEdges detected = detect_edges(g, cam, opt.detect);
+  const DetectedEdges detected =
+      detect_edges(g, cam, opt.detect, state.silhouette_edges, detect_seed(frame_number));
   st.add_ms("detect", t.ms());
+  if (opt.detect.method == DetectMethod::Random) {  // what it found of the brute force's silhouette
+    t.restart();
+    DetectOptions brute = opt.detect;
+    brute.method = DetectMethod::Brute;
+    const double all = image_length_px(g, cam, detect_edges(g, cam, brute).silhouette_edges);
+    const double found = image_length_px(g, cam, detected.silhouette_edges);
+    st.add_ms("detect_check", t.ms());
+    st.add_count("detect.edges_tested", double(detected.edges_tested));
+    st.add_count("detect.found_share", all > 0.0 ? found / all : 1.0);
+  }
 
   IdImage id_image;
   VisibleSegments visible = find_visible(g, renderers, cam, detected, opt, id_image, st);
@@ -81,6 +92,7 @@ FrameResult render_frame(const MeshGeometry& g, const Camera& cam, const FrameOp
   Layer lines = make_layer(LayerKind::Lines, "lines");
   lines.edges = opt.detect.kinds;
   out.state = state;
+  out.state.silhouette_edges = detected.silhouette_edges;
   if (opt.style.enabled) {
     const StyleFrame cues = style_frame(g, cam);
     if (!out.state.first_cues) out.state.first_cues = cues;  // a first frame is its own reference

@@ -92,6 +92,7 @@ FrameResult Sequence::render(int frame, SceneRenderers& renderers) {
   const double pose_ms = t.ms();
   FrameResult r = render_frame(g, cam, opt, renderers, frame, state_);
   r.stats.ms.insert(r.stats.ms.begin(), {"pose", pose_ms});
+  state_ = r.state;  // handed on to the next frame rendered
   return r;
 }
 

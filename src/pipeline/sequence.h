@@ -41,15 +41,18 @@ class Sequence {
   /// Frame k, posed and rendered: renderers (made from prepared.geometry for opt) are moved
   /// to the frame's geometry when a mesh moves, near and far set for the frame (those the
   /// scene leaves at 0, from the moved meshes' spheres), and the frame rendered with the
-  /// state the sequence hands on. Adds ms.pose to the frame's stats. Throws InputError naming
-  /// the frame when its camera is degenerate (the eye at the target, up along the view).
+  /// state the sequence hands on, which it then keeps for the next (frames are rendered in
+  /// order). Adds ms.pose to the frame's stats. Throws InputError naming the frame when its
+  /// camera is degenerate (the eye at the target, up along the view).
   FrameResult render(int frame, SceneRenderers& renderers);
 
   /// The camera at frame k, near and far set.
   Camera camera_at(int frame) const;
   const SequencePlan& plan() const { return plan_; }
   /// What each frame is handed: the distance cue's reference, the cues of the timeline's
-  /// first frame (frames may so be rendered in any order, or from the middle, alike).
+  /// first frame (frames may so be rendered in any order, or from the middle, alike), and
+  /// the state the frame rendered last handed on (its silhouette edges, where randomized
+  /// detection starts).
   const FrameState& state() const { return state_; }
 
  private:

@@ -128,3 +128,53 @@ TEST(sequence, the_state_holds_the_first_frames_cues) {
   for (const Stroke& st : first.frame.find(LayerKind::Lines)->strokes) EXPECT_DOUBLE_EQ(st.width, 1.0);
   for (const Stroke& st : last.frame.find(LayerKind::Lines)->strokes) EXPECT_NEAR(st.width, std::sqrt(2.0), 0.05);
 }
+
+// The sequence keeps the state each frame hands on: with randomized detection, every frame
+// after the first starts from the silhouette edges of the frame before, tests fewer edges
+// and reports what it found of the brute force's silhouette (detect.*, ms.detect_check);
+// the same run twice draws the same lines.
+TEST(sequence, randomized_detection_starts_from_the_frame_before) {
+  std::optional<Scene> s = triceratops_scene();
+  if (!s) GTEST_SKIP() << "run samples/fetch-meshes.sh";
+  s->animation.turntable_deg = 12;  // 2° a frame
+  s->has_render_frames = true;
+  s->render_frames = {1, 6};
+  const PreparedScene prepared = prepare_scene(*s);
+  FrameOptions opt;
+  opt.detect.method = DetectMethod::Random;
+  SceneRenderers renderers(prepared.geometry, opt);
+  auto run = [&] {
+    Sequence seq(*s, prepared, opt, plan_sequence(*s));
+    EXPECT_TRUE(seq.state().silhouette_edges.empty());
+    std::vector<FrameResult> out;
+    for (int k = 1; k <= 6; ++k) {
+      out.push_back(seq.render(k, renderers));
+      EXPECT_EQ(seq.state().silhouette_edges, out.back().state.silhouette_edges);
+      EXPECT_EQ(out.back().state.silhouette_edges.size(), out.back().stats.get_count("silhouette_edges"));
+    }
+    return out;
+  };
+  const std::vector<FrameResult> a = run(), b = run();
+  const double edges = double(prepared.geometry.n_edges());
+  for (size_t i = 0; i < a.size(); ++i) {
+    const FrameStats& st = a[i].stats;
+    EXPECT_GE(st.get_ms("detect_check", -1.0), 0.0);
+    EXPECT_GE(st.get_count("detect.found_share", -1.0), 0.99) << i;
+    EXPECT_LE(st.get_count("detect.found_share", 2.0), 1.0) << i;
+    if (i == 0) EXPECT_EQ(st.get_count("detect.edges_tested"), edges);  // nothing before it
+    else EXPECT_LT(st.get_count("detect.edges_tested"), 0.75 * edges) << i;
+    ASSERT_EQ(a[i].segments.size(), b[i].segments.size());
+    for (size_t j = 0; j < a[i].segments.size(); ++j) {
+      EXPECT_EQ(a[i].segments[j].a, b[i].segments[j].a);
+      EXPECT_EQ(a[i].segments[j].b, b[i].segments[j].b);
+    }
+  }
+  EXPECT_NE(stats_json({a[1].stats}).find("\"detect\": {\"edges_tested\": "), std::string::npos);
+  // The brute force reports neither (and its time is ms.detect alone).
+  Sequence brute(*s, prepared, FrameOptions{}, plan_sequence(*s));
+  SceneRenderers plain(prepared.geometry, FrameOptions{});
+  const FrameResult r = brute.render(2, plain);
+  EXPECT_EQ(r.stats.get_count("detect.edges_tested", -1.0), -1.0);
+  EXPECT_EQ(r.stats.get_ms("detect_check", -1.0), -1.0);
+  EXPECT_FALSE(brute.state().silhouette_edges.empty());
+}
