@@ -301,6 +301,19 @@ std::vector<Setting<Scene>> make_scene_settings() {
                         "an edge between two front faces is a crease when their normals differ "
                         "by more than this",
                         [](auto& s) -> auto& { return s.frame.detect.crease_angle_deg; }));
+  t.push_back(choice<S>({"lines", "detect", "--detect", kLines}, {"brute", "random"},
+                        "how silhouette edges are found each frame: brute tests every edge; random "
+                        "(animations; hybrid paper §2) tests last frame's silhouette edges and a "
+                        "random share of all edges and follows the contour from those found, so "
+                        "it may miss a small loop none of them touches; a first frame tests every "
+                        "edge, and borders and creases are found whole either way (docs/accuracy.md)",
+                        [](auto& s) -> auto& { return s.frame.detect.method; },
+                        [](const string& w) { return w == "random" ? DetectMethod::Random : DetectMethod::Brute; },
+                        [](DetectMethod m) { return m == DetectMethod::Random ? "random" : "brute"; }));
+  t.push_back(number<S>({"lines", "detect-fraction", "--detect-fraction", kLines}, Range{0.0, 1.0}, "",
+                        "--detect random: the share of all edges tested at random each frame (more: "
+                        "fewer silhouette loops missed, slower)",
+                        [](auto& s) -> auto& { return s.frame.detect.random_fraction; }));
   t.push_back(number<S>({"output", "id-scale", "--id-scale", kLines},
                         Range{0.0, limits::kMaxIdScale, true, false}, "",
                         "ID reference image resolution ÷ output resolution (more: more accurate "

@@ -66,7 +66,7 @@ TEST(load_scene, full_scene_round_trips) {
   </mesh>
   <camera eye="1,2,3" target="0,0,1" up="0,0,1" fov="40" near="0.1" far="100"/>
   <light direction="0,0,1"/>
-  <lines kinds="silhouette, crease" crease-angle="45"/>
+  <lines kinds="silhouette, crease" crease-angle="45" detect="random" detect-fraction="0.1"/>
   <output size="640x480" id-scale="2" name="out/x" formats="svg,png">
     <file pattern="frames/f-####.pdf"/>
   </output>
@@ -98,6 +98,8 @@ TEST(load_scene, full_scene_round_trips) {
   expect_near(s.frame.light_dir, {0, 0, 1});
   EXPECT_EQ(s.frame.detect.kinds, EdgeKind::Silhouette | EdgeKind::Crease);
   EXPECT_DOUBLE_EQ(s.frame.detect.crease_angle_deg, 45.0);
+  EXPECT_EQ(s.frame.detect.method, DetectMethod::Random);
+  EXPECT_DOUBLE_EQ(s.frame.detect.random_fraction, 0.1);
   EXPECT_DOUBLE_EQ(s.frame.id_scale, 2.0);
   EXPECT_EQ(s.output.patterns(),
             (std::vector<std::string>{"out/x.svg", "out/x.png", "frames/f-####.pdf"}));
@@ -119,6 +121,7 @@ TEST(load_scene, defaults_without_optional_elements) {
   EXPECT_EQ(s.camera.height, d.camera.height);
   EXPECT_EQ(s.frame.detect.kinds, EdgeKind::All);
   EXPECT_DOUBLE_EQ(s.frame.detect.crease_angle_deg, d.frame.detect.crease_angle_deg);
+  EXPECT_EQ(s.frame.detect.method, DetectMethod::Brute);
   EXPECT_DOUBLE_EQ(s.frame.id_scale, 1.0);
   EXPECT_TRUE(s.output.patterns().empty());
   expect_near(s.frame.light_dir, d.frame.light_dir);
