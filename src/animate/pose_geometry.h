@@ -31,7 +31,8 @@ Sphere enclosing(const std::vector<Sphere>& spheres);
 /// mesh whose motion is the identity keeps its data exactly; under a rotation with uniform
 /// scale the normal cosines are kept (they do not change), under any other motion they are
 /// recomputed (and the edge index's sharpness order sorted again; the rest of the edge index
-/// is kept, the topology being the same). motion: one per scene mesh; each keeps orientation (determinant > 0).
+/// is kept, the topology being the same). motion: one per scene mesh; each keeps
+/// orientation (determinant > 0).
 MeshGeometry pose_geometry(const MeshGeometry& rest, const std::vector<glm::dmat4>& motion);
 
 }  // namespace inkline::animate

@@ -21,7 +21,7 @@ struct MeshEdge {
 /// The view-independent index of a MeshGeometry's edges, for searches that test some edges
 /// only (randomized silhouette detection, src/silhouette/): the edges around each vertex, as
 /// compressed rows, and the edges ordered by sharpness. Made once where the geometry is
-/// built (index_edges); about 12 bytes an edge and 4 a vertex.
+/// built (append_geometry extends it mesh by mesh); 12 bytes an edge and 4 a vertex.
 struct EdgeIndex {
   /// The edges touching vertex v: vertex_edges[vertex_edge_offsets[v] .. [v + 1]), by index.
   std::vector<uint32_t> vertex_edge_offsets;  // n_vertices + 1 entries
@@ -41,7 +41,7 @@ struct MeshGeometry {
   std::vector<MeshEdge> edges;
   std::vector<uint32_t> edge_mesh;       // which scene mesh an edge came from
   glm::dvec3 bbox_min{0.0}, bbox_max{0.0};
-  EdgeIndex edge_index;                  // index_edges; kept by posing (the topology stays)
+  EdgeIndex edge_index;                  // kept by posing (the topology stays)
 
   size_t n_faces() const { return faces.size(); }
   size_t n_edges() const { return edges.size(); }
