@@ -1,8 +1,8 @@
 // Randomized silhouette detection (hybrid paper §2) against the brute force, on turntables of
 // the sample scenes turning 2° a frame for 20 frames (docs/accuracy.md, "Randomized silhouette
 // detection"):
-//   build/release/tests/inkline_bench --benchmark_filter='^detect/' \
-//       --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+//   build/release/tests/inkline_bench --benchmark_filter='^detect/'
+//       --benchmark_repetitions=5 --benchmark_report_aggregates_only=true   (one line)
 // Each iteration detects one of frames 2 … 20 in turn, from the silhouette edges the method
 // itself found at the frame before (the chain is computed once, before timing). Counters:
 // found_share, the found silhouette's image-space length ÷ the brute force's (the median and

@@ -29,7 +29,9 @@ void expect_consistent(const MeshGeometry& g) {
       const MeshEdge& e = g.edges[x.vertex_edges[k]];
       EXPECT_TRUE(e.v0 == v || e.v1 == v) << "edge " << x.vertex_edges[k] << " at vertex " << v;
       ++seen[x.vertex_edges[k]];
-      if (k > x.vertex_edge_offsets[v]) EXPECT_LT(x.vertex_edges[k - 1], x.vertex_edges[k]);
+      if (k > x.vertex_edge_offsets[v]) {
+        EXPECT_LT(x.vertex_edges[k - 1], x.vertex_edges[k]);
+      }
     }
   }
   for (size_t e = 0; e < g.n_edges(); ++e) EXPECT_EQ(seen[e], 2) << e;

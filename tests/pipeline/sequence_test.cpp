@@ -161,8 +161,11 @@ TEST(sequence, randomized_detection_starts_from_the_frame_before) {
     EXPECT_GE(st.get_ms("detect_check", -1.0), 0.0);
     EXPECT_GE(st.get_count("detect.found_share", -1.0), 0.99) << i;
     EXPECT_LE(st.get_count("detect.found_share", 2.0), 1.0) << i;
-    if (i == 0) EXPECT_EQ(st.get_count("detect.edges_tested"), edges);  // nothing before it
-    else EXPECT_LT(st.get_count("detect.edges_tested"), 0.75 * edges) << i;
+    if (i == 0) {
+      EXPECT_EQ(st.get_count("detect.edges_tested"), edges);  // nothing before it
+    } else {
+      EXPECT_LT(st.get_count("detect.edges_tested"), 0.75 * edges) << i;
+    }
     ASSERT_EQ(a[i].segments.size(), b[i].segments.size());
     for (size_t j = 0; j < a[i].segments.size(); ++j) {
       EXPECT_EQ(a[i].segments[j].a, b[i].segments[j].a);

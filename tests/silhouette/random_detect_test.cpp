@@ -151,12 +151,16 @@ TEST(detect_random, borders_and_creases_are_the_brute_forces) {
       const DetectedEdges part = detect_edges(g, now, opt, one, 5);
       EXPECT_EQ(part.border, want.border);
       EXPECT_EQ(part.crease, want.crease) << angle;
-      if (angle < 90.0) EXPECT_EQ(part.silhouette, want.silhouette) << angle;
-      else EXPECT_LT(part.silhouette, want.silhouette) << angle;
-      for (const FeatureEdge& f : want.features)
-        if (f.kind != EdgeKind::Silhouette)
-          EXPECT_TRUE(std::any_of(part.features.begin(), part.features.end(),
-                                  [&](const FeatureEdge& p) { return p.edge == f.edge && p.kind == f.kind; }));
+      if (angle < 90.0) {
+        EXPECT_EQ(part.silhouette, want.silhouette) << angle;
+      } else {
+        EXPECT_LT(part.silhouette, want.silhouette) << angle;
+      }
+      for (const FeatureEdge& f : want.features) {
+        if (f.kind == EdgeKind::Silhouette) continue;
+        EXPECT_TRUE(std::any_of(part.features.begin(), part.features.end(),
+                                [&](const FeatureEdge& p) { return p.edge == f.edge && p.kind == f.kind; }));
+      }
     }
   EXPECT_EQ(detect_edges(g, now).border, 24u);  // the plane's sides
 }
