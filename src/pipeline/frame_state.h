@@ -2,7 +2,9 @@
 // What one frame of a sequence hands to the next (docs/design.md, "Frame state"): the only
 // state that lives between frames. Stages never keep it; render_frame takes it and returns
 // the next one, so every frame is a pure function of its inputs and of this.
+#include <cstdint>
 #include <optional>
+#include <vector>
 
 #include "particles/particles.h"
 #include "stylize/style_frame.h"
@@ -18,6 +20,7 @@ struct FrameState {
   /// The silhouette particles of the frame before, with their phases (Bourdev §6): what
   /// periodic strokes keep their phase from. Empty for a sequence's first frame.
   ParticleState particles;
+  std::vector<uint32_t> silhouette_edges;  // last frame's silhouette edges (randomized detection's start)
 };
 
 }  // namespace inkline
