@@ -145,6 +145,10 @@ int render_sequence(const RenderArgs& args, const Scene& scene, const PreparedSc
   Timer frames_timer;
   for (int k = plan.frames.first; k <= plan.frames.last; ++k) {
     if (done_already(k)) {
+      // A frame that hands state on (particles' phases, randomized detection's start) is
+      // rendered all the same, unwritten, so that the frames after it are those of an
+      // uninterrupted run.
+      if (carries_state(opt)) sequence.render(k, renderers);
       progress.frame_done();
       continue;
     }

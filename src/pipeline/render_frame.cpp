@@ -81,6 +81,10 @@ bool uses_particles(const FrameOptions& opt, const FrameState& state) {
   return state.sequence && opt.particles.coherence && opt.style.any_periodic();
 }
 
+bool carries_state(const FrameOptions& opt) {
+  return (opt.particles.coherence && opt.style.any_periodic()) || opt.detect.method == DetectMethod::Random;
+}
+
 FrameResult render_frame(const MeshGeometry& g, const Camera& cam, const FrameOptions& opt,
                          SceneRenderers& renderers, int frame_number, const FrameState& state) {
   FrameResult out;

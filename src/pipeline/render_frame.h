@@ -33,6 +33,10 @@ struct FrameResult {
 /// to the next frame.
 bool uses_particles(const FrameOptions& opt, const FrameState& state);
 
+/// Whether a sequence's frames drawn with opt depend on the frames before them (the
+/// particles' phases, randomized detection's start): then they must be rendered in order.
+bool carries_state(const FrameOptions& opt);
+
 /// Renders one frame of g seen by cam (near/far set) with the options opt, drawing with
 /// renderers, which must have been made from g for what opt needs (renderer_needs(opt);
 /// InternalError otherwise) and hold g as it is now (SceneRenderers::move_to). state: what

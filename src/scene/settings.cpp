@@ -452,6 +452,13 @@ std::vector<Setting<Scene>> make_scene_settings() {
                         [](auto& s) -> auto& { return s.frame.particles.coherence; },
                         [](const string& w) { return w == "on"; },
                         [](bool on) { return on ? "on" : "off"; }));
+  t.push_back(choice<S>({"animation", "phase-carry", "--phase-carry", kAnimation}, {"image", "edge"},
+                        "coherent strokes: image: each particle takes the phase drawn nearest to it "
+                        "the frame before (the pattern holds still on screen); edge: the paper's, "
+                        "the phase stays on its mesh edge (the pattern moves with the surface)",
+                        [](auto& s) -> auto& { return s.frame.particles.carry; },
+                        [](const string& w) { return w == "edge" ? PhaseCarry::Edge : PhaseCarry::Image; },
+                        [](PhaseCarry c) { return c == PhaseCarry::Edge ? "edge" : "image"; }));
   t.push_back(choice<S>({"animation", "stretching", "--stretching", kAnimation}, {"on", "off"},
                         "off: a periodic stroke keeps its period on screen (arc-length "
                         "coherence); on: its period stretches to keep its phases in place "

@@ -1,0 +1,159 @@
+// Strokes that hold still across frames (issue "Strokes that hold still"): the crawl of a
+// dashed turntable measured on the SVG files inkline wrote (tests/support/dash_crawl.h),
+// with coherence on and off, the dash period under a zoom, --resume, and the sine wave.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <numeric>
+
+#include "export/svg_diff.h"
+#include "scene/procedural_mesh.h"
+#include "support/cli.h"
+#include "support/dash_crawl.h"
+#include "support/scenes.h"
+
+namespace fs = std::filesystem;
+using namespace inkline;
+using test::run_inkline;
+
+namespace {
+
+const std::string kTriceratops = INKLINE_SOURCE_DIR "/samples/meshes/triceratops.off";
+// The issue's turntable: the foundation camera, 2° a frame.
+const std::string kTurntable = " --fit --eye 2.5,-2.5,1.8 --up 0,0,1 --fov 35 --size 512x512 --turntable 40";
+
+std::string frame_file(const std::string& dir, const std::string& prefix, int k) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%04d", k);
+  return dir + "/" + prefix + buf + ".svg";
+}
+
+// The jumped share of each frame pair of frames 1..n written as dir/prefix-####.svg.
+std::vector<double> jumped(const std::string& dir, const std::string& prefix, int n, double period = 16.0) {
+  std::vector<double> out;
+  std::vector<glm::dvec2> before = test::dash_centres(frame_file(dir, prefix, 1));
+  for (int k = 2; k <= n; ++k) {
+    const std::vector<glm::dvec2> next = test::dash_centres(frame_file(dir, prefix, k));
+    EXPECT_FALSE(next.empty()) << "frame " << k;
+    out.push_back(test::jumped_share(before, next, period / 8.0));
+    before = next;
+  }
+  return out;
+}
+
+double mean(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0) / double(v.size()); }
+
+// A UV sphere as an OFF file: its outline does not move as it turns about z, while the
+// edges that make it do.
+std::string sphere_file(const std::string& dir) {
+  const std::string path = dir + "/sphere.off";
+  const Mesh m = make_uv_sphere(0.5, 96, 48);
+  std::ofstream f(path);
+  f << "OFF\n" << m.n_vertices() << ' ' << m.n_faces() << " 0\n";
+  for (auto v : m.vertices()) f << m.point(v)[0] << ' ' << m.point(v)[1] << ' ' << m.point(v)[2] << '\n';
+  for (auto fh : m.faces()) {
+    f << "3";
+    for (auto v : m.fv_range(fh)) f << ' ' << v.idx();
+    f << '\n';
+  }
+  return path;
+}
+
+}  // namespace
+
+TEST(dash_crawl, jumped_share_counts_centres_with_no_neighbour_before) {
+  const std::vector<glm::dvec2> before = {{0, 0}, {16, 0}, {32, 0}};
+  EXPECT_DOUBLE_EQ(test::jumped_share(before, {{0.5, 0}, {16, 1.9}, {32, 2.5}}, 2.0), 1.0 / 3.0);
+  EXPECT_DOUBLE_EQ(test::jumped_share(before, {}, 2.0), 0.0);
+  EXPECT_DOUBLE_EQ(test::jumped_share({}, {{1, 1}}, 2.0), 1.0);
+  EXPECT_DOUBLE_EQ(test::jumped_share(before, {{8, 0}, {24, 0}}, 2.0), 1.0);  // moved half a period
+}
+
+TEST(coherence, dashes_hold_still_where_the_outline_does) {
+  const std::string dir = test::fresh_dir("coherence-sphere");
+  const std::string mesh = sphere_file(dir);
+  for (const char* mode : {"on", "off"}) {
+    const auto r = run_inkline("render " + mesh + kTurntable + " --frames 1-20 --style dashed --coherence " +
+                                   mode + " -o " + mode + "-####.svg",
+                               dir);
+    ASSERT_EQ(r.code, 0) << r.output;
+  }
+  const std::vector<double> on = jumped(dir, "on-", 20), off = jumped(dir, "off-", 20);
+  // The outline is the same circle in every frame: with the phases carried, no dash moves;
+  // restarted on every stroke, most do.
+  EXPECT_LE(mean(on), 0.03);
+  EXPECT_LE(*std::max_element(on.begin(), on.end()), 0.05);
+  EXPECT_GT(mean(off), 0.5);
+}
+
+TEST(coherence, the_triceratops_turntable_crawls_far_less_than_without) {
+  if (!fs::exists(kTriceratops)) GTEST_SKIP() << "run samples/fetch-meshes.sh";
+  const std::string dir = test::fresh_dir("coherence-triceratops");
+  for (const char* mode : {"on", "off"}) {
+    const auto r = run_inkline("render " + kTriceratops + kTurntable + " --frames 1-20 --style dashed --coherence " +
+                                   mode + " -o " + mode + "-####.svg --stats " + mode + ".json",
+                               dir);
+    ASSERT_EQ(r.code, 0) << r.output;
+  }
+  const double on = mean(jumped(dir, "on-", 20)), off = mean(jumped(dir, "off-", 20));
+  // Measured (docs/accuracy.md, "Coherence"): 0.16 on, 0.56 off.
+  EXPECT_LE(on, 0.20);
+  EXPECT_LE(on, 0.35 * off);
+  // The stats say where the phases came from.
+  const std::string stats = test::slurp(dir + "/on.json");
+  for (const char* key : {"\"particles\"", "\"phase_from_previous\"", "\"phase_change_px\"", "\"spread\""})
+    EXPECT_NE(stats.find(key), std::string::npos) << key;
+}
+
+TEST(coherence, non_stretching_dashes_keep_their_period_through_a_zoom) {
+  if (!fs::exists(kTriceratops)) GTEST_SKIP() << "run samples/fetch-meshes.sh";
+  const std::string dir = test::fresh_dir("coherence-zoom");
+  const auto r = run_inkline("render " + kTriceratops + kTurntable + " --zoom 2 --frames 1-12 --style dashed -o z-####.svg", dir);
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (int k = 1; k <= 12; ++k) {
+    // A whole dash is half the period, 8 px, whatever the zoom: none is longer than 8 px
+    // plus 1 %, and most dashes not cut short by a path end are that long.
+    const std::vector<double> lengths = test::dash_lengths(frame_file(dir, "z-", k));
+    size_t long_ones = 0, whole = 0;
+    for (double len : lengths) {
+      EXPECT_LE(len, 8.08) << "frame " << k;
+      long_ones += len > 4.0;
+      whole += std::abs(len - 8.0) <= 0.08;
+    }
+    ASSERT_GT(long_ones, 20u) << "frame " << k;
+    EXPECT_GT(double(whole) / double(long_ones), 0.4) << "frame " << k;
+  }
+}
+
+TEST(coherence, resume_renders_what_an_uninterrupted_run_does) {
+  if (!fs::exists(kTriceratops)) GTEST_SKIP() << "run samples/fetch-meshes.sh";
+  const std::string dir = test::fresh_dir("coherence-resume");
+  const std::string cmd = "render " + kTriceratops + kTurntable + " --frames 1-8 --style dashed -o r-####.svg";
+  ASSERT_EQ(run_inkline(cmd, dir).code, 0);
+  std::vector<std::string> whole;
+  for (int k = 1; k <= 8; ++k) whole.push_back(test::slurp(frame_file(dir, "r-", k)));
+  for (int k = 5; k <= 8; ++k) fs::remove(frame_file(dir, "r-", k));
+  ASSERT_EQ(run_inkline(cmd + " --resume", dir).code, 0);
+  for (int k = 1; k <= 8; ++k) EXPECT_EQ(test::slurp(frame_file(dir, "r-", k)), whole[size_t(k - 1)]) << "frame " << k;
+}
+
+TEST(coherence, a_sine_wave_outline_holds_still_on_a_turning_sphere) {
+  const std::string dir = test::fresh_dir("coherence-sine");
+  const std::string mesh = sphere_file(dir);
+  for (const char* mode : {"on", "off"}) {
+    const auto r = run_inkline("render " + mesh + kTurntable + " --frames 1-4 --style sine --coherence " + mode +
+                                   " -o " + mode + "-####.svg",
+                               dir);
+    ASSERT_EQ(r.code, 0) << r.output;
+  }
+  DiffOptions d;
+  d.tol_px = 0.5;
+  for (int k = 2; k <= 4; ++k) {
+    const auto on = diff_geometry(read_svg_geometry(frame_file(dir, "on-", k - 1)), read_svg_geometry(frame_file(dir, "on-", k)), d);
+    const auto off = diff_geometry(read_svg_geometry(frame_file(dir, "off-", k - 1)), read_svg_geometry(frame_file(dir, "off-", k)), d);
+    EXPECT_GT(on.f1, 0.99) << "frame " << k;
+    EXPECT_LT(off.f1, 0.9) << "frame " << k;
+  }
+}
