@@ -37,6 +37,7 @@ std::vector<DrawnLayer> draw_frame(cairo_t* cr, const Frame& frame) {
         cairo_fill(cr);
       } else {
         cairo_set_line_width(cr, s.width);
+        cairo_set_dash(cr, s.dash.data(), int(s.dash.size()), s.dash_offset);
         cairo_stroke(cr);
       }
     }

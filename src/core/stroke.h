@@ -25,6 +25,11 @@ struct Stroke {
   bool closed = false;
   Paint paint = Paint::Stroke;
   double width = 1.0;  // pen width for Paint::Stroke [output px]
+  /// Paint::Stroke: a dash pattern (on, off, on, … lengths [output px]) started dash_offset
+  /// into it at the first point, as SVG's stroke-dasharray and stroke-dashoffset and Cairo's
+  /// cairo_set_dash say it; empty: a solid line.
+  std::vector<double> dash;
+  double dash_offset = 0.0;  // [output px]
   Rgba color;
   EdgeKind kind = EdgeKind::None;
 };

@@ -39,6 +39,11 @@ constexpr double kLineEndSlackPx = 1.0;  // [ID-image px]
 // ---------------------------------------------------------------------------------------
 // Overlap correction and linking.
 
+/// Dashes: a stroke whose phase runs with its arc length to within this everywhere (a
+/// non-stretching stroke, or one that seeds its own phase) is written as one path with a
+/// dash array; otherwise each dash is its own path.
+constexpr double kSamePhasePx = 1e-6;  // [output px]
+
 /// Linking: a segment whose visible run stops at most this short of its edge's end may be
 /// linked from that end (the ID image's lines drop pixels at their ends, the scan misses a
 /// few, a sub-pixel feature edge may show none). Measured on the sphere (6 views, id-scales

@@ -304,6 +304,26 @@ void stylize_path(const Path& path, const Style& style, const MeshCue* cue,
     proto.width = style.width_px * distance * depth_sum / double(n);
     const bool smooth = wiggles;  // a wiggled line is drawn as a smooth Bézier chain
     std::vector<double> none;
+    // Dashes of one period along the whole stroke: one stroke with a dash array, its phase
+    // in the file as the dash offset (a dash centred on each multiple of the period).
+    const bool uniform_phase = !phi.empty() && [&] {
+      const std::vector<double> sp = arc_lengths(p);
+      for (size_t i = 0; i < p.size(); ++i)
+        if (std::abs((phi[i] - phi[0]) - sp[i]) > tol::kSamePhasePx) return false;
+      return true;
+    }();
+    if (style.dash_period_px > 0.0 && uniform_phase && !smooth && bands == 1) {
+      Stroke st = proto;
+      const double on = style.dash_on * style.dash_period_px;
+      st.dash = {on, style.dash_period_px - on};
+      const double start = phi[0] + on * 0.5;
+      st.dash_offset = start - std::floor(start / style.dash_period_px) * style.dash_period_px;
+      st.closed = closed;
+      if (closed) p.pop_back();
+      st.points = std::move(p);
+      out.push_back(std::move(st));
+      return;
+    }
     if (style.dash_period_px > 0.0) {  // each dash its own stroke; opacity by where it lies
       const double total_s = arc_lengths(p).back();
       const auto pieces = split_dashes(p, none, phi, style.dash_period_px, style.dash_on);

@@ -98,9 +98,9 @@ TEST(coherence, the_triceratops_turntable_crawls_far_less_than_without) {
     ASSERT_EQ(r.code, 0) << r.output;
   }
   const double on = mean(jumped(dir, "on-", 20)), off = mean(jumped(dir, "off-", 20));
-  // Measured (docs/accuracy.md, "Coherence"): 0.16 on, 0.56 off.
-  EXPECT_LE(on, 0.20);
-  EXPECT_LE(on, 0.35 * off);
+  // Measured (docs/accuracy.md, "Coherence"): 0.108 on, 0.78 off.
+  EXPECT_LE(on, 0.13);
+  EXPECT_LE(on, 0.25 * off);
   // The stats say where the phases came from.
   const std::string stats = test::slurp(dir + "/on.json");
   for (const char* key : {"\"particles\"", "\"phase_from_previous\"", "\"phase_change_px\"", "\"spread\""})
@@ -113,17 +113,10 @@ TEST(coherence, non_stretching_dashes_keep_their_period_through_a_zoom) {
   const auto r = run_inkline("render " + kTriceratops + kTurntable + " --zoom 2 --frames 1-12 --style dashed -o z-####.svg", dir);
   ASSERT_EQ(r.code, 0) << r.output;
   for (int k = 1; k <= 12; ++k) {
-    // A whole dash is half the period, 8 px, whatever the zoom: none is longer than 8 px
-    // plus 1 %, and most dashes not cut short by a path end are that long.
+    // Every dash is half the period long on screen, whatever the zoom (within 1 %).
     const std::vector<double> lengths = test::dash_lengths(frame_file(dir, "z-", k));
-    size_t long_ones = 0, whole = 0;
-    for (double len : lengths) {
-      EXPECT_LE(len, 8.08) << "frame " << k;
-      long_ones += len > 4.0;
-      whole += std::abs(len - 8.0) <= 0.08;
-    }
-    ASSERT_GT(long_ones, 20u) << "frame " << k;
-    EXPECT_GT(double(whole) / double(long_ones), 0.4) << "frame " << k;
+    ASSERT_GT(lengths.size(), 20u) << "frame " << k;
+    for (double len : lengths) EXPECT_NEAR(len, 8.0, 0.08) << "frame " << k;
   }
 }
 

@@ -15,6 +15,7 @@
 #include "pipeline/render_frame.h"
 #include "scene/build_geometry.h"
 #include "scene/procedural_mesh.h"
+#include "support/scenes.h"
 
 using namespace inkline;
 
@@ -125,13 +126,6 @@ std::vector<std::vector<glm::dvec2>> sampled(const std::vector<Stroke>& strokes)
   return out;
 }
 
-double length(const std::vector<std::vector<glm::dvec2>>& lines) {
-  double sum = 0.0;
-  for (const auto& l : lines)
-    for (size_t i = 1; i < l.size(); ++i) sum += glm::length(l[i] - l[i - 1]);
-  return sum;
-}
-
 // The largest distance from any sample of one set of lines to the other set (both ways),
 // the vector-diff check computed on the stroke geometry.
 double hausdorff(const std::vector<Stroke>& a, const std::vector<Stroke>& b) {
@@ -170,14 +164,18 @@ void check_presets(const TestScene& s, const std::string& scene_name) {
       EXPECT_EQ(c.filled, 0);
       const double tol = opt.style.styles.silhouette.wiggle_amplitude_px + 0.5;
       const auto& plain_strokes = plain.frame.find(LayerKind::Lines)->strokes;
+      EXPECT_LE(hausdorff(strokes, plain_strokes), tol);
       if (const Style& st = opt.style.styles.silhouette; st.dash_period_px > 0.0) {
-        // Dashes lie on the plain lines and cover about dash_on of them (pieces of paths
-        // shorter than a period are all on or all off).
-        EXPECT_LE(one_way(sampled(strokes), sampled(plain_strokes)), tol);
-        const double share = length(sampled(strokes)) / length(sampled(plain_strokes));
-        EXPECT_NEAR(share, st.dash_on, 0.15);
-      } else {
-        EXPECT_LE(hausdorff(strokes, plain_strokes), tol);
+        // Dashes: each path one stroke with the dash array, its phase the dash offset.
+        for (const Stroke& k : strokes) {
+          ASSERT_EQ(k.dash.size(), 2u);
+          EXPECT_DOUBLE_EQ(k.dash[0], st.dash_on * st.dash_period_px);
+          EXPECT_DOUBLE_EQ(k.dash[0] + k.dash[1], st.dash_period_px);
+          EXPECT_GE(k.dash_offset, 0.0);
+          EXPECT_LT(k.dash_offset, st.dash_period_px);
+        }
+        const std::string svg = (std::filesystem::temp_directory_path() / ("inkline-style-" + scene_name + "-" + name + ".svg")).string();
+        EXPECT_NE(test::slurp(svg).find("stroke-dasharray:8,8"), std::string::npos);
       }
     }
   }

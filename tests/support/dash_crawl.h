@@ -8,13 +8,17 @@
 
 namespace inkline::test {
 
-/// The centre of every dash of an SVG drawn with a dashed style: each dash is its own
-/// subpath (inkline writes one per dash), its centre the point at half its arc length
-/// [px]. Subpaths of hatching groups (an ancestor <g> whose id contains "hatching") are
-/// left out.
+/// The centre of every dash of an SVG drawn with a dashed style [px]: a path with a
+/// stroke-dasharray holds a dash per "on" interval of its pattern (started
+/// stroke-dashoffset into it), counted at the interval's centre when that lies on the path
+/// (a dash cut by the path's end counts where its pattern puts it); a path without one is
+/// one dash (inkline writes a stretching stroke's dashes so), centred at half its arc
+/// length. Paths of hatching groups (an ancestor whose id contains "hatching") are left
+/// out. Throws std::runtime_error when the file cannot be read.
 std::vector<glm::dvec2> dash_centres(const std::string& svg_file);
 
-/// The arc length of every dash [px], in the same order.
+/// The length of every dash [px], in the same order: a dash array's "on" length, or the
+/// path's arc length.
 std::vector<double> dash_lengths(const std::string& svg_file);
 
 /// The jumped share of frame k+1 against frame k: the share of `next`'s centres farther than
