@@ -64,7 +64,7 @@ std::vector<Particle> segment_particles(const std::vector<Segment>& segments, co
 
 ParticleCover cover_particles(const IdImage& img, const MeshGeometry& g, const Camera& cam,
                               const std::vector<FeatureEdge>& features, const PeriodOf& period_of,
-                              const ParticleOptions& opt) {
+                              const ParticleOptions& opt, bool with_adjacency) {
   ParticleCover out;
   const int W = img.width, H = img.height;
   out.label.assign(size_t(W) * size_t(H), -1);
@@ -165,6 +165,10 @@ ParticleCover cover_particles(const IdImage& img, const MeshGeometry& g, const C
   // Labels of dropped particles were -2 while covering (so that they are not covered
   // again); they are uncovered pixels now. Then the adjacency: pixels of two particles that
   // touch (each pair seen once, from its upper or left pixel).
+  if (!with_adjacency) {
+    for (int32_t& l : out.label) l = l == -2 ? -1 : l;
+    return out;
+  }
   std::vector<std::pair<int32_t, int32_t>> pairs;
   for (int y = 0; y < H; ++y)
     for (int x = 0; x < W; ++x) {

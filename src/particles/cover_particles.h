@@ -27,12 +27,13 @@ using PeriodOf = std::function<double(uint32_t mesh, EdgeKind kind)>;
 
 /// Every 8-connected set of pixels of one feature edge in img becomes a particle (an
 /// iterative depth-first traversal): its span t0, t1 from the pixel centres projected onto
-/// the edge's image-space line, its beginning and end pixels, and the particles whose
-/// pixels touch it (adjacent, sorted). Particles shorter than opt.min_particle_px are
-/// dropped (their pixels labelled -1). No phase is set.
+/// the edge's image-space line, its beginning and end pixels, and (with_adjacency) the
+/// particles whose pixels touch it (adjacent, sorted: what linking particles needs).
+/// Particles shorter than opt.min_particle_px are dropped (their pixels labelled -1). No
+/// phase is set.
 ParticleCover cover_particles(const IdImage& img, const MeshGeometry& g, const Camera& cam,
                               const std::vector<FeatureEdge>& features, const PeriodOf& period_of,
-                              const ParticleOptions& opt = {});
+                              const ParticleOptions& opt = {}, bool with_adjacency = true);
 
 /// Particles of exact visibility (no ID image): each visible segment is one, its span the
 /// segment's (the paper's particle is "a segment on the screen projection of a silhouette

@@ -5,6 +5,7 @@
 
 #include "core/math.h"
 #include "particles/phase.h"
+#include "particles/segment_grid.h"
 
 namespace inkline {
 namespace {
@@ -93,18 +94,9 @@ PathPhaseStats path_phase(std::vector<Path>& paths, std::vector<Particle>& parti
   const double cos_similar = std::cos(radians(opt.similar_direction_deg));
 
   // The particles by the grid cells their span passes.
-  using Cell = std::pair<int64_t, int64_t>;
-  auto key = [](glm::dvec2 p) {
-    return Cell(int64_t(std::floor(p.x / kCellPx)), int64_t(std::floor(p.y / kCellPx)));
-  };
-  std::vector<std::pair<Cell, uint32_t>> cells;
-  for (uint32_t i = 0; i < particles.size(); ++i) {
-    const Particle& p = particles[i];
-    const int n = 1 + int(std::ceil(p.length() / kCellPx));
-    for (int k = 0; k <= n; ++k) cells.emplace_back(key(p.a + (p.b - p.a) * (double(k) / n)), i);
-  }
-  std::sort(cells.begin(), cells.end());
-  cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+  std::vector<glm::dvec2> from(particles.size()), to(particles.size());
+  for (size_t i = 0; i < particles.size(); ++i) from[i] = particles[i].a, to[i] = particles[i].b;
+  const SegmentGrid grid(from, to, kCellPx);
 
   for (size_t pi = 0; pi < paths.size(); ++pi) {
     Path& path = paths[pi];
@@ -121,29 +113,21 @@ PathPhaseStats path_phase(std::vector<Path>& paths, std::vector<Particle>& parti
       const double len = S[i] - S[i - 1];
       if (!(len > 0.0)) continue;
       const glm::dvec2 t = (q[i] - q[i - 1]) / len;
-      const int steps = 1 + int(std::ceil(len / kCellPx));
-      for (int k = 0; k <= steps; ++k) {
-        const Cell c = key(q[i - 1] + t * (len * k / steps));
-        for (int64_t dx = -1; dx <= 1; ++dx)
-          for (int64_t dy = -1; dy <= 1; ++dy) {
-            const Cell at(c.first + dx, c.second + dy);
-            for (auto it = std::lower_bound(cells.begin(), cells.end(), std::make_pair(at, 0u));
-                 it != cells.end() && it->first == at; ++it) {
-              const uint32_t l = it->second;
-              if (seen[l] == pi + 1) continue;
-              const Particle& p = particles[l];
-              if (p.mesh != path.mesh || p.period != P) continue;
-              const double along = glm::dot(p.dir, t);
-              if (std::abs(along) < cos_similar) continue;
-              // The particle's middle within reach of this piece.
-              const glm::dvec2 m = (p.a + p.b) * 0.5;
-              const double u = std::clamp(glm::dot(m - q[i - 1], t), 0.0, len);
-              if (glm::length(m - (q[i - 1] + t * u)) > kReachPx) continue;
-              seen[l] = uint32_t(pi + 1);
-              knots.push_back({S[i - 1] + glm::dot(p.a - q[i - 1], t), l, along > 0.0 ? 1 : -1});
-            }
-          }
-      }
+      const int steps = 1 + int(std::ceil(len / grid.cell()));
+      for (int k = 0; k <= steps; ++k)
+        grid.near(q[i - 1] + t * (len * k / steps), [&](uint32_t l) {
+          if (seen[l] == pi + 1) return;
+          const Particle& p = particles[l];
+          if (p.mesh != path.mesh || p.period != P) return;
+          const double along = glm::dot(p.dir, t);
+          if (std::abs(along) < cos_similar) return;
+          // The particle's middle within reach of this piece.
+          const glm::dvec2 m = (p.a + p.b) * 0.5;
+          const double u = std::clamp(glm::dot(m - q[i - 1], t), 0.0, len);
+          if (glm::length(m - (q[i - 1] + t * u)) > kReachPx) return;
+          seen[l] = uint32_t(pi + 1);
+          knots.push_back({S[i - 1] + glm::dot(p.a - q[i - 1], t), l, along > 0.0 ? 1 : -1});
+        });
     }
     std::stable_sort(knots.begin(), knots.end(), [](const Knot& a, const Knot& b) { return a.s < b.s; });
 

@@ -5,6 +5,7 @@
 
 #include "core/math.h"
 #include "particles/phase.h"
+#include "particles/segment_grid.h"
 
 namespace inkline {
 namespace {
@@ -21,33 +22,25 @@ const EdgePhase* find_edge(const std::vector<EdgePhase>& v, uint32_t edge) {
 PropagatedPhases carry_on_screen(std::vector<Particle>& now, const ParticleState& previous,
                                  const ParticleOptions& opt) {
   PropagatedPhases out;
-  const double cell = std::max(opt.search_px, 1.0);
-  using Cell = std::pair<int64_t, int64_t>;
-  auto key = [cell](glm::dvec2 p) { return Cell(int64_t(std::floor(p.x / cell)), int64_t(std::floor(p.y / cell))); };
-  // The former paths' pieces by the cells they pass (sampled every cell).
+  // The former paths' pieces, in a grid of cells search_px wide.
   struct Piece {
-    glm::dvec2 a, b;  // [output px]
-    double ha, hb;    // unwrapped phases at a and b
+    double ha, hb;  // unwrapped phases at its ends
     uint32_t path;
   };
   std::vector<Piece> pieces;
-  std::vector<std::pair<Cell, uint32_t>> cells;
+  std::vector<glm::dvec2> from, to;
   for (uint32_t i = 0; i < previous.paths.size(); ++i) {
     const Path& path = previous.paths[i];
     if (path.phase.empty()) continue;
     const size_t n = path.points.size();
     for (size_t v = 1; v < path.phase.size(); ++v) {
-      const Piece piece{path.points[v - 1], path.points[v % n], path.phase[v - 1], path.phase[v], i};
-      const double len = glm::length(piece.b - piece.a);
-      if (!(len > 0.0)) continue;
-      const int k_max = 1 + int(std::ceil(len / cell));
-      for (int k = 0; k <= k_max; ++k)
-        cells.emplace_back(key(piece.a + (piece.b - piece.a) * (double(k) / k_max)), uint32_t(pieces.size()));
-      pieces.push_back(piece);
+      const glm::dvec2 a = path.points[v - 1], b = path.points[v % n];
+      if (!(glm::length(b - a) > 0.0)) continue;
+      pieces.push_back({path.phase[v - 1], path.phase[v], i});
+      from.push_back(a), to.push_back(b);
     }
   }
-  std::sort(cells.begin(), cells.end());
-  cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+  const SegmentGrid grid(from, to, std::max(opt.search_px, 1.0));
   const double cos_similar = std::cos(radians(opt.similar_direction_deg));
   struct Near {
     double dist, h;
@@ -56,26 +49,19 @@ PropagatedPhases carry_on_screen(std::vector<Particle>& now, const ParticleState
   std::vector<Near> near;
   for (Particle& p : now) {
     if (p.period <= 0.0) continue;
-    const Cell c = key(p.a);
     near.clear();
-    for (int64_t dx = -1; dx <= 1; ++dx)
-      for (int64_t dy = -1; dy <= 1; ++dy) {
-        const Cell at(c.first + dx, c.second + dy);
-        for (auto it = std::lower_bound(cells.begin(), cells.end(), std::make_pair(at, 0u));
-             it != cells.end() && it->first == at; ++it) {
-          const Piece& q = pieces[it->second];
-          const Path& path = previous.paths[q.path];
-          const glm::dvec2 d = q.b - q.a;
-          const double len = glm::length(d);
-          const double along = glm::dot(d / len, p.dir);
-          if (path.mesh != p.mesh || std::abs(along) < cos_similar) continue;
-          const double u = std::clamp(glm::dot(p.a - q.a, d) / (len * len), 0.0, 1.0);
-          const double dist = glm::length(p.a - (q.a + d * u));
-          if (dist >= opt.search_px) continue;
-          const double h = q.ha + (q.hb - q.ha) * u;
-          near.push_back({dist, phase::norm(along > 0.0 ? h : -h, p.period), q.path});
-        }
-      }
+    grid.near(p.a, [&](uint32_t k) {
+      const Piece& q = pieces[k];
+      const glm::dvec2 d = to[k] - from[k];
+      const double len = glm::length(d);
+      const double along = glm::dot(d / len, p.dir);
+      if (previous.paths[q.path].mesh != p.mesh || std::abs(along) < cos_similar) return;
+      const double u = std::clamp(glm::dot(p.a - from[k], d) / (len * len), 0.0, 1.0);
+      const double dist = glm::length(p.a - (from[k] + d * u));
+      if (dist >= opt.search_px) return;
+      const double h = q.ha + (q.hb - q.ha) * u;
+      near.push_back({dist, phase::norm(along > 0.0 ? h : -h, p.period), q.path});
+    });
     if (near.empty()) continue;
     // The nearest point of each former path, nearest paths first (ties: the earlier path).
     std::sort(near.begin(), near.end(), [](const Near& x, const Near& y) {
