@@ -10,6 +10,9 @@ namespace inkline {
 
 namespace {
 
+/// Half a pixel [ID px]: how far a particle's span reaches beyond its outermost pixel centres.
+constexpr double kPixelHalfIdPx = 0.5;
+
 // An edge as the ID image shows it: its visible part's projection [ID px] and direction.
 struct EdgeOnScreen {
   geom::ClippedEdge clipped;
@@ -64,7 +67,7 @@ std::vector<Particle> segment_particles(const std::vector<Segment>& segments, co
 
 ParticleCover cover_particles(const IdImage& img, const MeshGeometry& g, const Camera& cam,
                               const std::vector<FeatureEdge>& features, const PeriodOf& period_of,
-                              const ParticleOptions& opt, bool with_adjacency) {
+                              const ParticleOptions& opt, bool for_strokes) {
   ParticleCover out;
   const int W = img.width, H = img.height;
   out.label.assign(size_t(W) * size_t(H), -1);
@@ -128,6 +131,14 @@ ParticleCover cover_particles(const IdImage& img, const MeshGeometry& g, const C
       if (s < s_min || (s == s_min && p < p_min)) s_min = s, p_min = p;
       if (s > s_max || (s == s_max && p < p_max)) s_max = s, p_max = p;
     }
+    // Drawn as strokes, a particle covers its pixels' footprint: the span reaches half a
+    // pixel beyond its outermost pixel centres (within the edge), so that a one-pixel
+    // particle is a pixel long, not a point. (As the phase's carriers along linked paths,
+    // particles keep the centres' span, which measured steadier: docs/accuracy.md.)
+    if (for_strokes && dd > 0.0) {
+      const double half = kPixelHalfIdPx / std::sqrt(dd);
+      s_min = std::max(0.0, s_min - half), s_max = std::min(1.0, s_max + half);
+    }
     auto at = [&](double s) { return (es->p0 + d * s) * to_px; };
     auto z_at = [&](double s) { return es->clipped.p0.z + (es->clipped.p1.z - es->clipped.p0.z) * s; };
     auto pixel = [&](int p) { return glm::ivec2(p % W, p / W); };
@@ -165,7 +176,7 @@ ParticleCover cover_particles(const IdImage& img, const MeshGeometry& g, const C
   // Labels of dropped particles were -2 while covering (so that they are not covered
   // again); they are uncovered pixels now. Then the adjacency: pixels of two particles that
   // touch (each pair seen once, from its upper or left pixel).
-  if (!with_adjacency) {
+  if (!for_strokes) {
     for (int32_t& l : out.label) l = l == -2 ? -1 : l;
     return out;
   }

@@ -27,13 +27,14 @@ using PeriodOf = std::function<double(uint32_t mesh, EdgeKind kind)>;
 
 /// Every 8-connected set of pixels of one feature edge in img becomes a particle (an
 /// iterative depth-first traversal): its span t0, t1 from the pixel centres projected onto
-/// the edge's image-space line, its beginning and end pixels, and (with_adjacency) the
-/// particles whose pixels touch it (adjacent, sorted: what linking particles needs).
+/// the edge's image-space line, its beginning and end pixels. for_strokes (particles to be
+/// linked into strokes, §6.4): the span reaches half a pixel beyond the outermost centres,
+/// and the particles whose pixels touch each are found (adjacent, sorted).
 /// Particles shorter than opt.min_particle_px are dropped (their pixels labelled -1). No
 /// phase is set.
 ParticleCover cover_particles(const IdImage& img, const MeshGeometry& g, const Camera& cam,
                               const std::vector<FeatureEdge>& features, const PeriodOf& period_of,
-                              const ParticleOptions& opt = {}, bool with_adjacency = true);
+                              const ParticleOptions& opt = {}, bool for_strokes = true);
 
 /// Particles of exact visibility (no ID image): each visible segment is one, its span the
 /// segment's (the paper's particle is "a segment on the screen projection of a silhouette

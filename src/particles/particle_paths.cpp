@@ -19,7 +19,7 @@ ParticlePaths particle_paths(const IdImage* img, const std::vector<Segment>& seg
   ParticlePaths out;
   Timer t;
   ParticleCover cover;
-  if (img) cover = cover_particles(*img, g, cam, features, period_of, opt, /*with_adjacency=*/!linked_paths);
+  if (img) cover = cover_particles(*img, g, cam, features, period_of, opt, /*for_strokes=*/!linked_paths);
   else cover.particles = segment_particles(segments, g, cam, period_of, opt);
   out.ms.emplace_back("particles.cover", t.ms());
   out.particles = cover.particles.size();
