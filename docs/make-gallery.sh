@@ -7,7 +7,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 inkline=${1:-$root/build/release/inkline}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-for preset in ink brush sketchy technical; do
+for preset in ink brush sketchy technical dashed sine; do
   cat > "$tmp/$preset.xml" <<XML
 <inkline version="1">
   <mesh file="$root/samples/meshes/triceratops.off" fit="true"/>
@@ -19,4 +19,4 @@ for preset in ink brush sketchy technical; do
 XML
   "$inkline" render "$tmp/$preset.xml" -o "$tmp/style-$preset.svg" -o "$root/docs/images/style-$preset.png" -q
 done
-echo "wrote $root/docs/images/style-{ink,brush,sketchy,technical}.png"
+echo "wrote $root/docs/images/style-{ink,brush,sketchy,technical,dashed,sine}.png"
