@@ -92,4 +92,8 @@ constexpr long kMaxDiffTestsPerSegment = 1024;
 /// ... plus this many for any pair: 4000 segments all within --tol of each other [tests].
 constexpr long kDiffTestsBase = 1L << 24;
 
+/// The shortest dash period a style may ask for: a dash is cut at each of its ends, so a
+/// period far below a pixel would cut every stroke into millions of pieces.
+constexpr double kMinDashPeriodPx = 0.5;  // [output px]
+
 }  // namespace inkline::limits

@@ -681,10 +681,21 @@ std::vector<Setting<Style>> make_style_settings() {
     s.set = [set](St& st, const string& text, const Complain& c) { set(st, text, c), st.wiggle_pattern.clear(); };
     t.push_back(std::move(s));
   }
-  t.push_back(number<St>({"style", "dash-period", "", ""}, Range{0.0, kInf}, "px",
-                         "dashes: one every this much arc length (0: a solid line); their phase "
-                         "is carried from frame to frame in a sequence",
-                         [](auto& s) -> auto& { return s.dash_period_px; }));
+  {
+    Setting<St> s = number<St>({"style", "dash-period", "", ""}, Range{0.0, kInf}, "px",
+                               "dashes: one every this much arc length (0: a solid line; else at "
+                               "least " + format_number(limits::kMinDashPeriodPx) + " px); their "
+                               "phase is carried from frame to frame in a sequence",
+                               [](auto& st) -> auto& { return st.dash_period_px; });
+    auto set = s.set;
+    s.set = [set](St& st, const string& text, const Complain& c) {
+      set(st, text, c);
+      if (st.dash_period_px > 0.0 && st.dash_period_px < limits::kMinDashPeriodPx)
+        fail(c, "must be 0 or at least " + format_number(limits::kMinDashPeriodPx) + " px, got " +
+                    format_number(st.dash_period_px));
+    };
+    t.push_back(std::move(s));
+  }
   t.push_back(number<St>({"style", "dash-on", "", ""}, Range{0.0, 1.0, true, true}, "",
                          "share of each dash period that is drawn",
                          [](auto& s) -> auto& { return s.dash_on; }));

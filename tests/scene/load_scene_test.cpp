@@ -207,6 +207,9 @@ INSTANTIATE_TEST_SUITE_P(
     load_scene, BadSceneTest,
     testing::Values(
         BadScene{"unknown_element", "<lamp/>", 3, "<lamp>: unknown element in <inkline>"},
+        BadScene{"dash_period_too_short", "<style name=\"d\" preset=\"dashed\" dash-period=\"0.01\"/>", 3,
+                 "attribute 'dash-period' of <style>: must be 0 or at least 0.5 px, got 0.01"},
+        BadScene{"elasticity_one", "<animation elasticity=\"1\"/>", 3, "attribute 'elasticity' of <animation>"},
         BadScene{"unknown_attribute", "<camera eye=\"1,1,1\" zoom=\"2\"/>", 3,
                  "unknown attribute 'zoom'"},
         BadScene{"missing_mesh_file", "<mesh fit=\"true\"/>", 3,
