@@ -15,6 +15,7 @@ bool Style::needs_resampling() const {
 double Style::pattern_period_px() const {
   if (dash_period_px > 0.0) return dash_period_px;
   if (wiggles() && wiggle_period_px > 0.0) return wiggle_period_px;
+  if (!texture_alpha.empty() && texture_period_px > 0.0) return texture_period_px;
   return 0.0;
 }
 

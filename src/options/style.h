@@ -71,6 +71,9 @@ struct Style {
   /// stroke's length, kept vector by cutting the stroke into bands of constant opacity.
   std::string texture_file;           // alpha profile file (docs/styles.md); empty = none
   std::vector<double> texture_alpha;  // samples over the stroke's length, 0 .. 1
+  /// 0: the profile is stretched over the whole stroke; > 0: it repeats every this much arc
+  /// length, a periodic pattern whose phase silhouette particles carry in a sequence.
+  double texture_period_px = 0.0;  // [output px]
   /// Most bands one stroke is cut into (fade and texture), and their shortest length.
   int max_bands = 32;
   double min_band_px = 3.0;  // [output px]
@@ -86,8 +89,9 @@ struct Style {
   /// Whether the style draws a wiggle.
   bool wiggles() const { return wiggle_amplitude_px > 0.0 || wiggle_width > 0.0; }
   /// The period of its periodic pattern, whose phase silhouette particles carry from frame
-  /// to frame [output px]: the dashes', else the wiggle's; 0 when it has none. (A style with
-  /// both keeps the dashes' phase; its wiggle then follows it only when the periods match.)
+  /// to frame [output px]: the dashes', else the wiggle's, else a repeating texture's; 0 when
+  /// it has none. (A style with several keeps the first's phase; the others follow it only
+  /// when their periods match.)
   double pattern_period_px() const;
   /// Whether the opacity varies along the stroke (fade or texture: the stroke is cut into bands).
   bool has_bands() const { return alpha_fade > 0.0 || !texture_alpha.empty(); }

@@ -711,6 +711,11 @@ std::vector<Setting<Style>> make_style_settings() {
     s.set = [set](St& st, const string& text, const Complain& c) { set(st, text, c), st.texture_alpha.clear(); };
     t.push_back(std::move(s));
   }
+  t.push_back(number<St>({"style", "texture-period", "", ""}, Range{0.0, kInf}, "px",
+                         "0: the texture is stretched over the whole stroke; else it repeats "
+                         "every this much arc length, its phase carried from frame to frame in a "
+                         "sequence",
+                         [](auto& s) -> auto& { return s.texture_period_px; }));
   t.push_back(number<St>({"style", "depth-cue", "", ""}, Range{0.0, 1.0}, "",
                          "S of the depth cue: wider in front (1 + S), thinner behind (1 − S)",
                          [](auto& s) -> auto& { return s.depth_cue; }));

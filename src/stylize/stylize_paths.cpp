@@ -146,6 +146,39 @@ std::vector<std::pair<size_t, size_t>> split_dashes(std::vector<glm::dvec2>& p, 
   return pieces;
 }
 
+// Bands of a repeating texture: inserts a vertex (and the attribute) wherever the phase
+// crosses a multiple of step, and returns the index where each band starts (the last entry
+// the end), as split_bands does. phi increases along p and is kept in step with it.
+template <typename A>
+std::vector<size_t> split_phase_bands(std::vector<glm::dvec2>& p, std::vector<A>& attr,
+                                      std::vector<double>& phi, double step) {
+  const bool has_attr = !attr.empty();
+  std::vector<glm::dvec2> np{p[0]};
+  std::vector<A> na;
+  if (has_attr) na.push_back(attr[0]);
+  std::vector<double> nphi{phi[0]};
+  std::vector<size_t> starts{0};
+  for (size_t i = 1; i < p.size(); ++i) {
+    const double a = phi[i - 1], b = phi[i];
+    if (b > a)
+      for (double k = std::floor(a / step) + 1.0; k * step < b; k += 1.0) {
+        const double t = (k * step - a) / (b - a);
+        np.push_back(p[i - 1] + (p[i] - p[i - 1]) * t);
+        if (has_attr) na.push_back(attr[i - 1] + (attr[i] - attr[i - 1]) * t);
+        nphi.push_back(k * step);
+        starts.push_back(np.size() - 1);
+      }
+    np.push_back(p[i]);
+    if (has_attr) na.push_back(attr[i]);
+    nphi.push_back(b);
+  }
+  starts.push_back(np.size() - 1);
+  p = std::move(np);
+  phi = std::move(nphi);
+  if (has_attr) attr = std::move(na);
+  return starts;
+}
+
 /// The wiggle's seed in a coherent sequence: one for every stroke, so that the pattern
 /// depends on the phase the particles carry and not on where a stroke starts.
 constexpr uint64_t kCoherentPatternSeed = 0x9e3779b97f4a7c15ull;
@@ -290,10 +323,41 @@ void stylize_path(const Path& path, const Style& style, const MeshCue* cue,
                         ? std::clamp(int(std::ceil(total / std::max(style.min_band_px, tol::kMinStyleLengthPx))), 1,
                                      std::max(1, style.max_bands))
                         : 1;
+  // A repeating texture: bands of fixed phase, a period cut into as many as min_band_px allows.
+  const bool texture_repeats = style.texture_period_px > 0.0 && !style.texture_alpha.empty() && !phi.empty();
+  const double texture_step =
+      texture_repeats ? style.texture_period_px /
+                            std::clamp(std::floor(style.texture_period_px / std::max(style.min_band_px, tol::kMinStyleLengthPx)),
+                                       1.0, double(std::max(1, style.max_bands)))
+                      : 0.0;
+  // Per band: where its middle lies (fraction of the length) and the phase there.
+  std::vector<double> band_t, band_phase;
+  const bool banded = bands > 1 || texture_repeats;
   auto band_alpha = [&](int b) {
+    if (texture_repeats) {
+      const double P = style.texture_period_px;
+      const double ph = band_phase[size_t(b)] - std::floor(band_phase[size_t(b)] / P) * P;
+      return style.color.a * (1.0 - style.alpha_fade * band_t[size_t(b)]) * sample_profile(style.texture_alpha, ph / P);
+    }
     const double t = (b + 0.5) / bands;
     return style.color.a * (1.0 - style.alpha_fade * t) * sample_profile(style.texture_alpha, t);
   };
+  // Splits p (and attr) into the bands, returning where each starts (the last: the end).
+  auto cut_bands = [&](auto& attr) {
+    std::vector<size_t> starts{0, p.size() - 1};
+    if (texture_repeats) {
+      starts = split_phase_bands(p, attr, phi, texture_step);
+      const std::vector<double> sp = arc_lengths(p);
+      for (size_t k = 0; k + 1 < starts.size(); ++k) {
+        band_phase.push_back((phi[starts[k]] + phi[starts[k + 1]]) * 0.5);
+        band_t.push_back(sp.back() > 0.0 ? (sp[starts[k]] + sp[starts[k + 1]]) * 0.5 / sp.back() : 0.0);
+      }
+    } else if (bands > 1) {
+      starts = split_bands(p, attr, bands);
+    }
+    return starts;
+  };
+
   Stroke proto;
   proto.color = style.color;
   proto.kind = path.kind;
@@ -312,7 +376,7 @@ void stylize_path(const Path& path, const Style& style, const MeshCue* cue,
         if (std::abs((phi[i] - phi[0]) - sp[i]) > tol::kSamePhasePx) return false;
       return true;
     }();
-    if (style.dash_period_px > 0.0 && uniform_phase && !smooth && bands == 1) {
+    if (style.dash_period_px > 0.0 && uniform_phase && !smooth && !banded) {
       Stroke st = proto;
       const double on = style.dash_on * style.dash_period_px;
       st.dash = {on, style.dash_period_px - on};
@@ -339,14 +403,13 @@ void stylize_path(const Path& path, const Style& style, const MeshCue* cue,
       }
       return;
     }
-    std::vector<size_t> starts{0, p.size() - 1};
-    if (bands > 1) starts = split_bands(p, none, bands);
+    const std::vector<size_t> starts = cut_bands(none);
     for (int b = 0; b + 1 < int(starts.size()); ++b) {
       std::vector<glm::dvec2> piece(p.begin() + starts[b], p.begin() + starts[b + 1] + 1);
       if (piece.size() < 2) continue;
       Stroke st = proto;
-      st.color.a = bands > 1 ? band_alpha(b) : style.color.a;
-      st.closed = closed && bands == 1;
+      st.color.a = banded ? band_alpha(b) : style.color.a;
+      st.closed = closed && !banded;
       if (st.closed) piece.pop_back();
       st.cubic = smooth && piece.size() >= 2;
       st.points = st.cubic ? catmull_rom(piece, st.closed) : std::move(piece);
@@ -385,7 +448,7 @@ void stylize_path(const Path& path, const Style& style, const MeshCue* cue,
     }
     return;
   }
-  if (bands > 1) starts = split_bands(p, r, bands);
+  starts = cut_bands(r);
   for (int b = 0; b + 1 < int(starts.size()); ++b) {
     std::vector<glm::dvec2> left, right;
     for (size_t i = starts[b]; i <= starts[b + 1]; ++i) {
@@ -393,7 +456,7 @@ void stylize_path(const Path& path, const Style& style, const MeshCue* cue,
       right.push_back(p[i] - r[i]);
     }
     if (left.size() < 2) continue;
-    const double alpha = bands > 1 ? band_alpha(b) : style.color.a;
+    const double alpha = banded ? band_alpha(b) : style.color.a;
     std::vector<std::vector<glm::dvec2>> polys;
     if (clean) polys = clean_outline(left, right);
     else polys.push_back(outline_polygon(left, right));

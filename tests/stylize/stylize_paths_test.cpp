@@ -230,3 +230,67 @@ TEST(stylize_paths, style_per_mesh_and_kind) {
   EXPECT_DOUBLE_EQ(out[2].width, 7.0);
   EXPECT_EQ(out[1].kind, EdgeKind::Crease);
 }
+
+// Periodic patterns with the phase a coherent sequence gives (Path::phase).
+TEST(stylize_path, dashes_are_one_path_with_the_phase_in_its_offset) {
+  Style s = style_preset("dashed").silhouette;
+  Path p = line_path({{0, 0}, {50, 0}, {100, 0}});
+  p.phase = {3.0, 53.0, 103.0};  // non-stretching: 3 px into the pattern at the start
+  std::vector<Stroke> out;
+  stylize_path(p, s, nullptr, nullptr, false, out);
+  ASSERT_EQ(out.size(), 1u);
+  ASSERT_EQ(out[0].dash, (std::vector<double>{8.0, 8.0}));
+  // A dash is centred on each multiple of 16: the pattern starts 3 + 4 px into its first dash.
+  EXPECT_DOUBLE_EQ(out[0].dash_offset, 7.0);
+  // The same screen points with the phase one period on: the same drawing.
+  p.phase = {19.0, 69.0, 119.0};
+  std::vector<Stroke> again;
+  stylize_path(p, s, nullptr, nullptr, false, again);
+  EXPECT_DOUBLE_EQ(again[0].dash_offset, 7.0);
+}
+
+TEST(stylize_path, stretching_dashes_are_each_their_own_path_at_their_phase) {
+  Style s = style_preset("dashed").silhouette;
+  Path p = line_path({{0, 0}, {40, 0}, {80, 0}});
+  p.phase = {0.0, 48.0, 96.0};  // the pattern stretched: a period of 16 px of phase is 13.3 px
+  std::vector<Stroke> out;
+  stylize_path(p, s, nullptr, nullptr, false, out);
+  ASSERT_GE(out.size(), 6u);
+  for (const Stroke& st : out) {
+    EXPECT_TRUE(st.dash.empty());
+    const double len = glm::length(st.points.back() - st.points.front());
+    EXPECT_LE(len, 8.0 * 80.0 / 96.0 + 1e-9);  // 8 px of phase
+    // Each dash centred on a multiple of 16 of phase, i.e. of 40/3 px here (the end ones cut).
+    const double mid = (st.points.back().x + st.points.front().x) * 0.5;
+    const double k = mid / (40.0 / 3.0);
+    if (len > 6.0) EXPECT_NEAR(k, std::round(k), 1e-9);
+  }
+}
+
+TEST(stylize_path, a_repeating_texture_follows_the_phase) {
+  Style s;
+  s.mode = StrokeMode::Centerline;
+  s.texture_alpha = {0.0, 1.0};  // 0 at the start of each period, 1 at its end
+  s.texture_period_px = 16.0;
+  s.min_band_px = 4.0;
+  Path p = line_path({{0, 0}, {64, 0}});
+  p.phase = {0.0, 64.0};
+  std::vector<Stroke> a;
+  stylize_path(p, s, nullptr, nullptr, false, a);
+  ASSERT_EQ(a.size(), 16u);  // 4 bands a period, 4 periods
+  for (size_t b = 0; b < a.size(); ++b) {
+    EXPECT_NEAR(a[b].points.front().x, 4.0 * double(b), 1e-9);
+    EXPECT_NEAR(a[b].color.a, (double(b % 4) + 0.5) / 4.0, 1e-9);  // the profile at the band's phase
+  }
+  // Shifted on screen with its phase: the bands move with it, same opacities.
+  Path q = line_path({{5, 0}, {69, 0}});
+  q.phase = {5.0, 69.0};
+  std::vector<Stroke> b;
+  stylize_path(q, s, nullptr, nullptr, false, b);
+  ASSERT_GE(b.size(), 16u);
+  for (const Stroke& st : b) {
+    const double mid_phase = (st.points.front().x + st.points.back().x) * 0.5;
+    const double f = std::fmod(mid_phase, 16.0) / 16.0;
+    EXPECT_NEAR(st.color.a, f, 1e-9);
+  }
+}
