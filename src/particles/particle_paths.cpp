@@ -10,6 +10,71 @@
 #include "particles/stroke_phase.h"
 
 namespace inkline {
+namespace {
+
+// The stats: the pattern's period on screen along the paths (length-weighted mean and
+// spread), and how far the carried phases moved.
+void period_figures(const std::vector<Path>& paths, const std::vector<Particle>& particles,
+                    const PeriodOf& period_of, ParticlePaths& out) {
+  double w_sum = 0.0, p_sum = 0.0, p2_sum = 0.0;
+  for (const Path& path : paths) {
+    if (path.phase.empty()) continue;
+    const double P = period_of(path.mesh, path.kind);
+    for (size_t v = 1; v < path.phase.size(); ++v) {
+      const double len = glm::length(path.points[v % path.points.size()] - path.points[v - 1]);
+      const double step = path.phase[v] - path.phase[v - 1];
+      if (!(len > 0.0 && step > 0.0)) continue;
+      const double local = P * len / step;
+      w_sum += len, p_sum += len * local, p2_sum += len * local * local;
+    }
+  }
+  if (w_sum > 0.0) {
+    out.period_mean_px = p_sum / w_sum;
+    out.period_spread_px = std::sqrt(std::max(0.0, p2_sum / w_sum - out.period_mean_px * out.period_mean_px));
+  }
+  double change_sum = 0.0;
+  size_t changed = 0;
+  for (const Particle& p : particles)
+    if (p.source == Particle::Source::Carried) {
+      change_sum += std::abs(phase::diff(p.phase_before, p.phase, p.period));
+      ++changed;
+    }
+  out.phase_change_px = changed ? change_sum / double(changed) : 0.0;
+}
+
+// What the next frame starts from: the particles (without their adjacency and candidate
+// phases), per edge the average of its particles' phases at its beginning, and the paths
+// drawn with a phase.
+ParticleState next_state(std::vector<Particle> particles, const std::vector<Path>& paths) {
+  ParticleState state;
+  for (Particle& p : particles) {
+    p.adjacent.clear(), p.adjacent.shrink_to_fit();
+    p.carried.clear(), p.carried.shrink_to_fit();
+  }
+  std::vector<uint32_t> order(particles.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = uint32_t(i);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](uint32_t a, uint32_t b) { return particles[a].edge < particles[b].edge; });
+  for (size_t i = 0; i < order.size();) {
+    const Particle& first = particles[order[i]];
+    std::vector<phase::Weighted> hs;
+    size_t j = i;
+    for (; j < order.size() && particles[order[j]].edge == first.edge; ++j) {
+      const Particle& p = particles[order[j]];
+      if (p.period == first.period && p.forward == first.forward && p.has_phase)
+        hs.push_back({phase::norm(p.phase - p.origin_offset_px, p.period), 1.0});
+    }
+    if (first.period > 0.0 && !hs.empty())
+      state.edge_phases.push_back({first.edge, first.forward, first.period, phase::avg(hs, first.period)});
+    i = j;
+  }
+  state.particles = std::move(particles);
+  for (const Path& path : paths)
+    if (!path.phase.empty()) state.paths.push_back(path);
+  return state;
+}
+
+}  // namespace
 
 ParticlePaths particle_paths(const IdImage* img, const std::vector<Segment>& segments,
                              const MeshGeometry& g, const Camera& cam,
@@ -54,54 +119,8 @@ ParticlePaths particle_paths(const IdImage* img, const std::vector<Segment>& seg
     out.ms.emplace_back("particles.stroke_phase", t.ms());
   }
   t.restart();
-  // The period on screen, piece by piece.
-  double change_sum = 0.0, w_sum = 0.0, p_sum = 0.0, p2_sum = 0.0;
-  size_t changed = 0;
-  for (const Path& path : linked_paths ? *linked_paths : out.paths) {
-    if (path.phase.empty()) continue;
-    const double P = period_of(path.mesh, path.kind);
-    for (size_t v = 1; v < path.phase.size(); ++v) {
-      const double len = glm::length(path.points[v % path.points.size()] - path.points[v - 1]);
-      const double step = path.phase[v] - path.phase[v - 1];
-      if (!(len > 0.0 && step > 0.0)) continue;
-      const double local = P * len / step;
-      w_sum += len, p_sum += len * local, p2_sum += len * local * local;
-    }
-  }
-  for (const Particle& p : particles)
-    if (p.source == Particle::Source::Carried) {
-      change_sum += std::abs(phase::diff(p.phase_before, p.phase, p.period));
-      ++changed;
-    }
-  out.phase_change_px = changed ? change_sum / double(changed) : 0.0;
-  if (w_sum > 0.0) {
-    out.period_mean_px = p_sum / w_sum;
-    out.period_spread_px = std::sqrt(std::max(0.0, p2_sum / w_sum - out.period_mean_px * out.period_mean_px));
-  }
-
-  // What the next frame starts from: the particles (without their adjacency) and, per edge,
-  // the average of its particles' phases at its beginning.
-  for (Particle& p : particles) p.adjacent.clear(), p.adjacent.shrink_to_fit();
-  std::vector<uint32_t> order(particles.size());
-  for (size_t i = 0; i < order.size(); ++i) order[i] = uint32_t(i);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](uint32_t a, uint32_t b) { return particles[a].edge < particles[b].edge; });
-  for (size_t i = 0; i < order.size();) {
-    const Particle& first = particles[order[i]];
-    std::vector<phase::Weighted> hs;
-    size_t j = i;
-    for (; j < order.size() && particles[order[j]].edge == first.edge; ++j) {
-      const Particle& p = particles[order[j]];
-      if (p.period == first.period && p.forward == first.forward && p.has_phase)
-        hs.push_back({phase::norm(p.phase - p.origin_offset_px, p.period), 1.0});
-    }
-    if (first.period > 0.0 && !hs.empty())
-      out.state.edge_phases.push_back({first.edge, first.forward, first.period, phase::avg(hs, first.period)});
-    i = j;
-  }
-  out.state.particles = std::move(particles);
-  for (const Path& path : linked_paths ? *linked_paths : out.paths)
-    if (!path.phase.empty()) out.state.paths.push_back(path);
+  period_figures(linked_paths ? *linked_paths : out.paths, particles, period_of, out);
+  out.state = next_state(std::move(particles), linked_paths ? *linked_paths : out.paths);
   out.ms.emplace_back("particles.state", t.ms());
   return out;
 }

@@ -431,32 +431,11 @@ void stylize_path(const Path& path, const Style& style, const MeshCue* cue,
   } else {
     r = ribs(p, half, false, style.miter_limit);
   }
-  std::vector<size_t> starts{0, p.size() - 1};
-  if (style.dash_period_px > 0.0) {  // each dash its own polygon, opaque as the style
-    for (const auto& [i0, i1] : split_dashes(p, r, phi, style.dash_period_px, style.dash_on)) {
-      std::vector<glm::dvec2> left, right;
-      for (size_t i = i0; i <= i1; ++i) left.push_back(p[i] + r[i]), right.push_back(p[i] - r[i]);
-      std::vector<std::vector<glm::dvec2>> polys;
-      if (clean) polys = clean_outline(left, right);
-      else polys.push_back(outline_polygon(left, right));
-      for (auto& poly : polys) {
-        if (poly.size() < 3) continue;
-        Stroke st = proto;
-        st.points = std::move(poly);
-        out.push_back(std::move(st));
-      }
-    }
-    return;
-  }
-  starts = cut_bands(r);
-  for (int b = 0; b + 1 < int(starts.size()); ++b) {
+  // One piece of the outline, vertices i0..i1, as filled polygons of opacity alpha.
+  auto outline_piece = [&](size_t i0, size_t i1, double alpha) {
     std::vector<glm::dvec2> left, right;
-    for (size_t i = starts[b]; i <= starts[b + 1]; ++i) {
-      left.push_back(p[i] + r[i]);
-      right.push_back(p[i] - r[i]);
-    }
-    if (left.size() < 2) continue;
-    const double alpha = banded ? band_alpha(b) : style.color.a;
+    for (size_t i = i0; i <= i1; ++i) left.push_back(p[i] + r[i]), right.push_back(p[i] - r[i]);
+    if (left.size() < 2) return;
     std::vector<std::vector<glm::dvec2>> polys;
     if (clean) polys = clean_outline(left, right);
     else polys.push_back(outline_polygon(left, right));
@@ -467,7 +446,15 @@ void stylize_path(const Path& path, const Style& style, const MeshCue* cue,
       st.points = std::move(poly);
       out.push_back(std::move(st));
     }
+  };
+  if (style.dash_period_px > 0.0) {  // each dash its own polygon, opaque as the style
+    for (const auto& [i0, i1] : split_dashes(p, r, phi, style.dash_period_px, style.dash_on))
+      outline_piece(i0, i1, style.color.a);
+    return;
   }
+  const std::vector<size_t> starts = cut_bands(r);
+  for (int b = 0; b + 1 < int(starts.size()); ++b)
+    outline_piece(starts[size_t(b)], starts[size_t(b) + 1], banded ? band_alpha(b) : style.color.a);
 }
 
 std::vector<Stroke> stylize_paths(const std::vector<Path>& paths, const StyleFrame& frame,
