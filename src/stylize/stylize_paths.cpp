@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 
 #include "core/math.h"
 #include "core/random.h"
@@ -99,37 +100,33 @@ std::vector<double> path_phase_at(const Path& path, const std::vector<double>& s
   return out;
 }
 
-// Dashes: inserts a vertex (the point, and the attribute when attr is not empty) wherever
-// the phase crosses a dash's beginning or end, and returns the [first, last] vertex ranges
-// that are on. A dash is centred on each multiple of the period (phases within
-// ± on × period / 2 of it), so that the pattern reads the same both ways along a line (the
-// particles' phases are read either way, particles/path_phase.h). phi increases along p.
+// Inserts a vertex (the point, and the attribute when attr is not empty) wherever the phase
+// crosses k × period + o for a whole k and an o of offsets, keeping phi in step with p, and
+// returns the indices of the vertices inserted, in order. phi increases along p.
 template <typename A>
-std::vector<std::pair<size_t, size_t>> split_dashes(std::vector<glm::dvec2>& p, std::vector<A>& attr,
-                                                    std::vector<double>& phi, double period, double on) {
+std::vector<size_t> cut_at_phases(std::vector<glm::dvec2>& p, std::vector<A>& attr, std::vector<double>& phi,
+                                  double period, std::initializer_list<double> offsets) {
   const bool has_attr = !attr.empty();
-  const double half_on = on * period * 0.5;
-  auto is_on = [&](double a, double b) {  // the piece between phases a < b
-    const double m = (a + b) * 0.5 + half_on;
-    return m - std::floor(m / period) * period < 2.0 * half_on;
-  };
   std::vector<glm::dvec2> np{p[0]};
   std::vector<A> na;
   if (has_attr) na.push_back(attr[0]);
   std::vector<double> nphi{phi[0]};
+  std::vector<size_t> cuts;
+  double lowest = 0.0;
+  for (double o : offsets) lowest = std::min(lowest, o);
   for (size_t i = 1; i < p.size(); ++i) {
     const double a = phi[i - 1], b = phi[i];
-    if (b > a) {
-      // Dash boundaries strictly inside (a, b), in order.
-      for (double k = std::floor(a / period); k * period - half_on < b; k += 1.0)
-        for (double x : {k * period - half_on, k * period + half_on}) {
+    if (b > a)  // the cuts strictly inside (a, b), in order
+      for (double k = std::floor(a / period); k * period + lowest < b; k += 1.0)
+        for (double o : offsets) {
+          const double x = k * period + o;
           if (!(x > a && x < b)) continue;
           const double t = (x - a) / (b - a);
           np.push_back(p[i - 1] + (p[i] - p[i - 1]) * t);
           if (has_attr) na.push_back(attr[i - 1] + (attr[i] - attr[i - 1]) * t);
           nphi.push_back(x);
+          cuts.push_back(np.size() - 1);
         }
-    }
     np.push_back(p[i]);
     if (has_attr) na.push_back(attr[i]);
     nphi.push_back(b);
@@ -137,6 +134,22 @@ std::vector<std::pair<size_t, size_t>> split_dashes(std::vector<glm::dvec2>& p, 
   p = std::move(np);
   phi = std::move(nphi);
   if (has_attr) attr = std::move(na);
+  return cuts;
+}
+
+// Dashes: cuts the line where a dash begins or ends and returns the [first, last] vertex
+// ranges that are on. A dash is centred on each multiple of the period (phases within
+// ± on × period / 2 of it), so that the pattern reads the same both ways along a line (the
+// particles' phases are read either way, particles/path_phase.h).
+template <typename A>
+std::vector<std::pair<size_t, size_t>> split_dashes(std::vector<glm::dvec2>& p, std::vector<A>& attr,
+                                                    std::vector<double>& phi, double period, double on) {
+  const double half_on = on * period * 0.5;
+  cut_at_phases(p, attr, phi, period, {-half_on, half_on});
+  auto is_on = [&](double a, double b) {  // the piece between phases a < b
+    const double m = (a + b) * 0.5 + half_on;
+    return m - std::floor(m / period) * period < 2.0 * half_on;
+  };
   std::vector<std::pair<size_t, size_t>> pieces;
   for (size_t i = 1; i < p.size(); ++i) {
     if (!(phi[i] > phi[i - 1]) || !is_on(phi[i - 1], phi[i])) continue;
@@ -146,36 +159,14 @@ std::vector<std::pair<size_t, size_t>> split_dashes(std::vector<glm::dvec2>& p, 
   return pieces;
 }
 
-// Bands of a repeating texture: inserts a vertex (and the attribute) wherever the phase
-// crosses a multiple of step, and returns the index where each band starts (the last entry
-// the end), as split_bands does. phi increases along p and is kept in step with it.
+// Bands of a repeating texture: cuts the line at every multiple of step of the phase and
+// returns the index where each band starts (the last entry the end), as split_bands does.
 template <typename A>
 std::vector<size_t> split_phase_bands(std::vector<glm::dvec2>& p, std::vector<A>& attr,
                                       std::vector<double>& phi, double step) {
-  const bool has_attr = !attr.empty();
-  std::vector<glm::dvec2> np{p[0]};
-  std::vector<A> na;
-  if (has_attr) na.push_back(attr[0]);
-  std::vector<double> nphi{phi[0]};
   std::vector<size_t> starts{0};
-  for (size_t i = 1; i < p.size(); ++i) {
-    const double a = phi[i - 1], b = phi[i];
-    if (b > a)
-      for (double k = std::floor(a / step) + 1.0; k * step < b; k += 1.0) {
-        const double t = (k * step - a) / (b - a);
-        np.push_back(p[i - 1] + (p[i] - p[i - 1]) * t);
-        if (has_attr) na.push_back(attr[i - 1] + (attr[i] - attr[i - 1]) * t);
-        nphi.push_back(k * step);
-        starts.push_back(np.size() - 1);
-      }
-    np.push_back(p[i]);
-    if (has_attr) na.push_back(attr[i]);
-    nphi.push_back(b);
-  }
-  starts.push_back(np.size() - 1);
-  p = std::move(np);
-  phi = std::move(nphi);
-  if (has_attr) attr = std::move(na);
+  for (size_t c : cut_at_phases(p, attr, phi, step, {0.0})) starts.push_back(c);
+  starts.push_back(p.size() - 1);
   return starts;
 }
 
@@ -370,13 +361,13 @@ void stylize_path(const Path& path, const Style& style, const MeshCue* cue,
     std::vector<double> none;
     // Dashes of one period along the whole stroke: one stroke with a dash array, its phase
     // in the file as the dash offset (a dash centred on each multiple of the period).
-    const bool uniform_phase = !phi.empty() && [&] {
+    const bool uniform_phase = style.dash_period_px > 0.0 && [&] {
       const std::vector<double> sp = arc_lengths(p);
       for (size_t i = 0; i < p.size(); ++i)
         if (std::abs((phi[i] - phi[0]) - sp[i]) > tol::kSamePhasePx) return false;
       return true;
     }();
-    if (style.dash_period_px > 0.0 && uniform_phase && !smooth && !banded) {
+    if (uniform_phase && !smooth && !banded) {
       Stroke st = proto;
       const double on = style.dash_on * style.dash_period_px;
       st.dash = {on, style.dash_period_px - on};
@@ -389,9 +380,9 @@ void stylize_path(const Path& path, const Style& style, const MeshCue* cue,
       return;
     }
     if (style.dash_period_px > 0.0) {  // each dash its own stroke; opacity by where it lies
-      const double total_s = arc_lengths(p).back();
       const auto pieces = split_dashes(p, none, phi, style.dash_period_px, style.dash_on);
       const std::vector<double> sp = arc_lengths(p);
+      const double total_s = sp.back();
       for (const auto& [i0, i1] : pieces) {
         Stroke st = proto;
         const double t = total_s > 0.0 ? (sp[i0] + sp[i1]) * 0.5 / total_s : 0.0;
