@@ -24,7 +24,8 @@ struct FrameOptions {
   /// Overlap correction + linking of the visible segments into paths (hybrid §5.2–5.3).
   LinkOptions link;
   /// Silhouette particles (Bourdev): in a sequence, periodic strokes keep their phase from
-  /// frame to frame; their particles, linked into strokes, are then the frame's paths.
+  /// frame to frame (with --linking particles, the particles linked into strokes are the
+  /// frame's paths).
   ParticleOptions particles;
   double line_width_px = 1.5;  // pen width of the plain line strokes [output px]
   bool color_paths = false;    // plain line strokes: each path in its own colour (path_colour)

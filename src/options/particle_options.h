@@ -15,9 +15,9 @@ enum class PhaseCarry : uint8_t {
   /// pattern then sticks to the surface, and slides along an outline the surface moves along
   /// (a turntable's top and bottom outlines): docs/accuracy.md, "Coherence".
   Edge,
-  /// inkline's: every particle takes the phase of the nearest particle of the frame before on
-  /// screen (same mesh and period, similar direction either way, within search_px): the
-  /// pattern holds still on screen where the outline does.
+  /// inkline's: every particle takes the phase drawn nearest its beginning the frame before
+  /// (the nearest point of each former path of the same mesh within search_px, similar
+  /// direction either way): the pattern holds still on screen where the outline does.
   Image,
 };
 
@@ -33,8 +33,9 @@ struct ParticleOptions {
   /// §6.5.2 weight of arc-length against temporal coherence in a stretching stroke: how fast
   /// its period returns to the style's.
   double elasticity = 0.5;  // [1], in [0, 1)
-  /// §6.2: how far the successor of a particle whose edge is no longer drawn is searched for
-  /// along the perpendicular from its middle, to either side.
+  /// §6.2: how far the phase of the frame before is looked for: the former paths near a
+  /// particle (Image), or the successor of a particle whose edge is no longer drawn, along
+  /// the perpendicular from its middle to either side (Edge).
   double search_px = 3.0;  // [output px]
   /// §6.2 "similar direction" of a phase recipient and §6.4 condition 6: directions at most
   /// this far apart.

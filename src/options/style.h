@@ -58,9 +58,10 @@ struct Style {
   std::string wiggle_file;           // pattern file (docs/styles.md); empty = procedural
   std::vector<glm::dvec2> wiggle_pattern;  // (d, w) samples over one period, |d|, |w| <= 1
 
-  /// Dashes (a periodic pattern, Bourdev §4): the stroke is cut into dashes of
-  /// dash_on × dash_period_px every dash_period_px of arc length, each drawn as its own
-  /// stroke, so that the pattern's phase is in the file.
+  /// Dashes (a periodic pattern, Bourdev §4): dash_on × dash_period_px of every
+  /// dash_period_px of arc length is drawn, so that the pattern's phase is in the file: a
+  /// dash array and offset when the phase runs with the arc length, else each dash its own
+  /// stroke (docs/styles.md).
   double dash_period_px = 0.0;  // [output px]; 0 = a solid line
   double dash_on = 0.5;         // [1], share of each period drawn, in (0, 1)
 

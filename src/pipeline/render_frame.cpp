@@ -75,14 +75,17 @@ void add_counts(FrameStats& st, const MeshGeometry& g, const DetectedEdges& dete
   st.add_count("path_length_px.max", ps.max_length_px);
 }
 
+// Whether periodic strokes carry their phase from frame to frame (in a sequence).
+bool carries_phase(const FrameOptions& opt) { return opt.particles.coherence && opt.style.any_periodic(); }
+
 }  // namespace
 
 bool uses_particles(const FrameOptions& opt, const FrameState& state) {
-  return state.sequence && opt.particles.coherence && opt.style.any_periodic();
+  return state.sequence && carries_phase(opt);
 }
 
 bool carries_state(const FrameOptions& opt) {
-  return (opt.particles.coherence && opt.style.any_periodic()) || opt.detect.method == DetectMethod::Random;
+  return carries_phase(opt) || opt.detect.method == DetectMethod::Random;
 }
 
 FrameResult render_frame(const MeshGeometry& g, const Camera& cam, const FrameOptions& opt,
@@ -118,19 +121,19 @@ FrameResult render_frame(const MeshGeometry& g, const Camera& cam, const FrameOp
   out.state.silhouette_edges = detected.silhouette_edges;
   LinkedPaths linked;
   const bool particle_strokes = has_ids && opt.link.mode == LinkMode::Particles;
+  const bool coherent = uses_particles(opt, state);
   if (!particle_strokes)
     linked = make_paths(visible.segments, g, has_ids ? &id_image : nullptr, detected.features, opt.link);
   out.state.particles = {};
-  if (particle_strokes || uses_particles(opt, state)) {  // Bourdev §6: particles, phases
-    const ParticleState none;
+  if (particle_strokes || coherent) {  // Bourdev §6: particles, phases
     ParticlePaths pp = particle_paths(has_ids ? &id_image : nullptr, visible.segments, g, cam,
                                       detected.features, period_of(opt.style),
-                                      uses_particles(opt, state) ? state.particles : none, opt.particles,
+                                      coherent ? state.particles : ParticleState{}, opt.particles,
                                       particle_strokes ? nullptr : &linked.paths);
     st.add_ms(pp.ms);
     add_particle_counts(st, pp);
     if (particle_strokes) linked.paths = std::move(pp.paths);
-    if (uses_particles(opt, state)) out.state.particles = std::move(pp.state);
+    if (coherent) out.state.particles = std::move(pp.state);
   }
   st.add_ms("link", t.ms());
 
