@@ -53,17 +53,16 @@ std::vector<std::optional<double>> agreeing_phases(const std::vector<Knot>& knot
   // The densest window of width 2 kAgreePx on the circle of the period.
   std::sort(at0.begin(), at0.end());
   size_t best_i = 0, best_n = 0;
-  for (size_t i = 0, j = 0; i < at0.size(); ++i) {
-    while (true) {
-      const size_t next = (j + 1) % at0.size();
-      if (j + 1 - i >= at0.size() || phase::norm(at0[next].first - at0[i].first, P) > 2.0 * kAgreePx) break;
-      j = j + 1;
-    }
+  // Two pointers over the options unwrapped round the circle: the window [i, j] (j may pass
+  // the end, wrapping) holds the options within 2 kAgreePx after option i.
+  const size_t m = at0.size();
+  for (size_t i = 0, j = 0; i < m; ++i) {
+    j = std::max(j, i);
+    while (j + 1 - i < m && phase::norm(at0[(j + 1) % m].first - at0[i].first, P) <= 2.0 * kAgreePx) ++j;
     if (j + 1 - i > best_n) best_n = j + 1 - i, best_i = i;
-    if (j < i + 1) j = i + 1 - 1;  // the window holds at least its first
   }
   std::vector<phase::Weighted> window;
-  for (size_t k = 0; k < best_n; ++k) window.push_back({at0[(best_i + k) % at0.size()].first, 1.0});
+  for (size_t k = 0; k < best_n; ++k) window.push_back({at0[(best_i + k) % m].first, 1.0});
   const double consensus = phase::avg(window, P);
 
   const double outlier = kOutlierShare * P;
