@@ -4,6 +4,7 @@
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
 #include <cctype>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -18,18 +19,56 @@ cairo_status_t append_to_string(void* closure, const unsigned char* data, unsign
   return CAIRO_STATUS_SUCCESS;
 }
 
-// Draws onto a surface (after an optional white background) and finishes it.
-void draw_and_finish(cairo_surface_t* surface, const Frame& frame, bool white, const std::string& path) {
+// Draws onto a surface (after an optional white background) and returns the layers drawn.
+std::vector<DrawnLayer> draw_and_finish(cairo_surface_t* surface, const Frame& frame, bool white,
+                                        const std::string& path) {
   check_cairo(cairo_surface_status(surface), path);
   cairo_t* cr = cairo_create(surface);
   if (white) {
     cairo_set_source_rgb(cr, 1, 1, 1);
     cairo_paint(cr);
   }
-  draw_frame(cr, frame);
+  std::vector<DrawnLayer> drawn = draw_frame(cr, frame);
   const cairo_status_t st = cairo_status(cr);
   cairo_destroy(cr);
   check_cairo(st, path);
+  return drawn;
+}
+
+// Cairo writes one <path …/> line per path drawn, in order, and cannot name groups: wrap
+// each layer's paths in a <g id="its name"> (ids made unique by a "-2", "-3" … suffix), so
+// that the hatching and the lines can be told apart in the file. Empty layers get none.
+std::string group_svg_layers(const std::string& svg, const std::vector<DrawnLayer>& layers,
+                             const std::string& path) {
+  std::vector<size_t> starts, ends;  // of each <path …/> line
+  for (size_t at = svg.find("<path "); at != std::string::npos; at = svg.find("<path ", at + 1)) {
+    const size_t close = svg.find("/>", at);
+    if (close == std::string::npos) break;
+    starts.push_back(at);
+    ends.push_back(svg[close + 2] == '\n' ? close + 3 : close + 2);
+  }
+  size_t drawn = 0;
+  for (const DrawnLayer& l : layers) drawn += l.paths;
+  if (drawn != starts.size())
+    throw InternalError(path + ": Cairo wrote " + std::to_string(starts.size()) + " paths for " +
+                        std::to_string(drawn) + " drawn");
+  std::string out;
+  out.reserve(svg.size() + 64 * layers.size());
+  std::set<std::string> ids;
+  size_t from = 0;
+  for (const DrawnLayer& l : layers) {
+    if (l.paths == 0) continue;
+    std::string id = l.name.empty() ? "layer" : l.name;
+    for (int k = 2; !ids.insert(id).second; ++k) id = (l.name.empty() ? "layer" : l.name) + "-" + std::to_string(k);
+    const size_t first = starts[l.first_path], last = ends[l.first_path + l.paths - 1];
+    out.append(svg, from, first - from);
+    out += "<g id=\"" + id + "\">\n";
+    out.append(svg, first, last - first);
+    out += "</g>\n";
+    from = last;
+  }
+  out.append(svg, from, std::string::npos);
+  return out;
 }
 
 // Cairo names SVG groups after a process-wide surface counter ("surface17"); renumber them
@@ -91,14 +130,14 @@ std::string encode_frame(const Frame& frame, FileFormat format, const std::strin
       s = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, frame.width, frame.height);
       break;
   }
-  draw_and_finish(s, frame, format == FileFormat::Png, path);  // previews on white paper
+  const std::vector<DrawnLayer> layers = draw_and_finish(s, frame, format == FileFormat::Png, path);  // previews on white paper
   cairo_status_t st = CAIRO_STATUS_SUCCESS;
   if (format == FileFormat::Png) st = cairo_surface_write_to_png_stream(s, append_to_string, &bytes);
   cairo_surface_finish(s);
   if (st == CAIRO_STATUS_SUCCESS) st = cairo_surface_status(s);
   cairo_surface_destroy(s);
   check_cairo(st, path);
-  return format == FileFormat::Svg ? renumber_svg_surfaces(bytes) : bytes;
+  return format == FileFormat::Svg ? group_svg_layers(renumber_svg_surfaces(bytes), layers, path) : bytes;
 }
 
 }  // namespace inkline

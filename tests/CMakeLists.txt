@@ -12,11 +12,15 @@ target_compile_definitions(inkline_tests PRIVATE
   INKLINE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   INKLINE_BINARY="$<TARGET_FILE:inkline>")
 add_dependencies(inkline_tests inkline)
-# dash-crawl: the crawl of a dashed animation, from its SVG files (docs/accuracy.md).
-add_executable(dash-crawl tools/dash_crawl.cpp support/dash_crawl.cpp)
-target_include_directories(dash-crawl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(dash-crawl PRIVATE inkline_export pugixml::pugixml)
-add_dependencies(inkline_tests dash-crawl)
+# Measures on the SVG files of an animation (docs/accuracy.md): dash-crawl, the crawl of a
+# dashed one; hatch-carry, the hatch strokes a hatched one draws again.
+foreach(tool dash_crawl hatch_carry)
+  string(REPLACE "_" "-" name ${tool})
+  add_executable(${name} tools/${tool}.cpp support/${tool}.cpp support/svg_paths.cpp)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE inkline_export pugixml::pugixml)
+  add_dependencies(inkline_tests ${name})
+endforeach()
 
 gtest_discover_tests(inkline_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 

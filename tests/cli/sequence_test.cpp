@@ -109,7 +109,7 @@ TEST(sequence, animated_svg_plays_each_frame_in_a_browser) {
   ASSERT_EQ(r.code, 0) << r.output;
   pugi::xml_document doc;
   ASSERT_TRUE(doc.load_file((dir + "/anim.svg").c_str()));
-  EXPECT_EQ(doc.select_nodes("//*[starts-with(@id, 'frame-') and not(contains(@id, 'surface'))]").size(), 4u);
+  EXPECT_EQ(doc.select_nodes("//*[starts-with(@id, 'frame-') and not(contains(substring-after(@id, 'frame-'), '-'))]").size(), 4u);
   std::vector<test::Image> shot, png;
   for (int k = 0; k < 2; ++k) {
     png.push_back(test::read_png(dir + "/" + frame_name("f-", k + 1, ".png")));
@@ -219,5 +219,5 @@ TEST(sequence, first_run_writes_the_still_the_hatched_still_and_the_turntable) {
   }
   pugi::xml_document doc;
   ASSERT_TRUE(doc.load_file((dir + "/inkline-out/triceratops-turntable.svg").c_str()));
-  EXPECT_EQ(doc.select_nodes("//*[starts-with(@id, 'frame-') and not(contains(@id, 'surface'))]").size(), 48u);
+  EXPECT_EQ(doc.select_nodes("//*[starts-with(@id, 'frame-') and not(contains(substring-after(@id, 'frame-'), '-'))]").size(), 48u);
 }

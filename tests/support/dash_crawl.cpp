@@ -4,93 +4,10 @@
 #include <cmath>
 #include <map>
 
-#include <pugixml.hpp>
-
-#include <cctype>
-#include <cstdlib>
-#include <stdexcept>
+#include "support/svg_paths.h"
 
 namespace inkline::test {
 namespace {
-
-// The value of one property in an SVG style attribute ("" when absent).
-std::string style_value(const std::string& style, const std::string& name) {
-  size_t at = 0;
-  while ((at = style.find(name + ":", at)) != std::string::npos) {
-    if (at == 0 || style[at - 1] == ';' || style[at - 1] == ' ') {
-      const size_t from = at + name.size() + 1, to = style.find(';', from);
-      return style.substr(from, to == std::string::npos ? std::string::npos : to - from);
-    }
-    at += name.size();
-  }
-  return {};
-}
-
-std::vector<double> numbers(const std::string& text) {
-  std::vector<double> out;
-  const char* p = text.c_str();
-  char* end = nullptr;
-  while (*p) {
-    if (std::isdigit(static_cast<unsigned char>(*p)) || *p == '-' || *p == '+' || *p == '.') {
-      out.push_back(std::strtod(p, &end));
-      if (end == p) break;
-      p = end;
-    } else {
-      ++p;
-    }
-  }
-  return out;
-}
-
-// The subpaths of a path's d as polylines: absolute M, L, C (flattened) and Z, as Cairo
-// writes them.
-std::vector<std::vector<glm::dvec2>> subpaths(const std::string& d) {
-  std::vector<std::vector<glm::dvec2>> out;
-  char cmd = 0;
-  std::vector<double> args;
-  auto flush = [&] {
-    if (cmd == 'M') {
-      for (size_t i = 0; i + 1 < args.size(); i += 2) {
-        if (i == 0) out.emplace_back();
-        out.back().push_back({args[i], args[i + 1]});
-      }
-    } else if (cmd == 'L' && !out.empty()) {
-      for (size_t i = 0; i + 1 < args.size(); i += 2) out.back().push_back({args[i], args[i + 1]});
-    } else if (cmd == 'C' && !out.empty()) {
-      for (size_t i = 0; i + 5 < args.size(); i += 6) {
-        const glm::dvec2 p0 = out.back().back(), c0(args[i], args[i + 1]), c1(args[i + 2], args[i + 3]),
-                         p1(args[i + 4], args[i + 5]);
-        for (int k = 1; k <= 32; ++k) {
-          const double t = k / 32.0, u = 1.0 - t;
-          out.back().push_back(u * u * u * p0 + 3.0 * u * u * t * c0 + 3.0 * u * t * t * c1 + t * t * t * p1);
-        }
-      }
-    } else if (cmd == 'Z' && !out.empty() && !out.back().empty()) {
-      out.back().push_back(out.back().front());
-    }
-    args.clear();
-  };
-  std::string token;
-  for (size_t i = 0; i <= d.size(); ++i) {
-    const char c = i < d.size() ? d[i] : 'E';
-    if (std::isalpha(static_cast<unsigned char>(c)) && c != 'e') {
-      const std::vector<double> n = numbers(token);
-      args.insert(args.end(), n.begin(), n.end());
-      flush();
-      cmd = c;
-      token.clear();
-    } else {
-      token += c;
-    }
-  }
-  return out;
-}
-
-bool in_hatching(pugi::xml_node n) {
-  for (pugi::xml_node a = n.parent(); a; a = a.parent())
-    if (std::string(a.attribute("id").as_string()).find("hatching") != std::string::npos) return true;
-  return false;
-}
 
 glm::dvec2 point_at(const std::vector<glm::dvec2>& line, const std::vector<double>& s, double at) {
   size_t i = 1;
@@ -107,15 +24,11 @@ glm::dvec2 point_at(const std::vector<glm::dvec2>& line, const std::vector<doubl
 // its length.
 template <class F>
 void each_dash(const std::string& file, F f) {
-  pugi::xml_document doc;
-  if (!doc.load_file(file.c_str())) throw std::runtime_error("cannot read SVG " + file);
-  for (pugi::xpath_node xn : doc.select_nodes("//*[local-name()='path']")) {
-    const pugi::xml_node n = xn.node();
-    if (in_hatching(n)) continue;
-    const std::string style = n.attribute("style").as_string();
-    const std::vector<double> dash = numbers(style_value(style, "stroke-dasharray"));
-    const std::vector<double> offset = numbers(style_value(style, "stroke-dashoffset"));
-    for (const auto& line : subpaths(n.attribute("d").as_string())) {
+  for (const SvgPath& path : svg_paths(file)) {
+    if (path.hatching) continue;
+    const std::vector<double> dash = svg_numbers(style_value(path.style, "stroke-dasharray"));
+    const std::vector<double> offset = svg_numbers(style_value(path.style, "stroke-dashoffset"));
+    for (const auto& line : path.subpaths) {
       if (line.size() < 2) continue;
       std::vector<double> s{0.0};
       for (size_t i = 1; i < line.size(); ++i) s.push_back(s.back() + glm::length(line[i] - line[i - 1]));
