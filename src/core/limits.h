@@ -28,6 +28,10 @@ constexpr size_t kMaxStyleFileBytes = size_t(64) << 20;
 constexpr size_t kMaxMessageBytes = 1000;
 /// Largest side of a PGM texture profile [px] (docs/styles.md).
 constexpr long kMaxTextureSidePx = 65536;
+/// Most cells along a side of <mesh procedural="wave"> [cells]: 1024² cells are 2.1 million
+/// triangles, re-made every frame in 0.35 s on these machines and 1 GB in memory (the
+/// sample's 96² take about a millisecond).
+constexpr int kMaxWaveCells = 1024;
 
 // ---------------------------------------------------------------------------------------
 // Mesh files (src/scene/read_*.cpp). Each message that one of these stops gives its value.

@@ -1,6 +1,9 @@
 #include "core/mesh_geometry.h"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
+#include <utility>
 
 namespace inkline {
 namespace {
@@ -64,7 +67,33 @@ void extend_edge_index(MeshGeometry& g, size_t first_vertex, size_t first_edge) 
 }
 
 void sort_by_sharpness(MeshGeometry& g) {
-  std::sort(g.edge_index.by_sharpness.begin(), g.edge_index.by_sharpness.end(), sharper(g));
+  // sharper(g)'s order by a stable LSD radix sort of each key's bits, from the edges in
+  // index order (so ties stay by index): a deforming mesh sorts its edges every frame, and
+  // this takes about a quarter of std::sort's time on the 28 000 edges of a 96 × 96 wave.
+  const size_t n = g.edges.size();
+  if (n == 0 || g.edge_index.by_sharpness.size() != n) return;  // nothing, or no index, to sort
+  std::vector<uint64_t> key(n);
+  std::vector<uint32_t> order(n), next(n);
+  for (size_t e = 0; e < n; ++e) {
+    double k = sharpness_key(g.edges[e]);
+    if (k == 0.0) k = 0.0;  // -0 and +0 are one key, as sharper() has it
+    const uint64_t bits = std::bit_cast<uint64_t>(k), sign = uint64_t(1) << 63;
+    key[e] = bits & sign ? ~bits : bits | sign;  // unsigned order = the doubles' order
+    order[e] = uint32_t(e);
+  }
+  constexpr int kDigitBits = 11;
+  constexpr uint64_t kDigitMask = (uint64_t(1) << kDigitBits) - 1;
+  std::vector<uint32_t> start(size_t(1) << kDigitBits);
+  for (int shift = 0; shift < 64; shift += kDigitBits) {
+    std::fill(start.begin(), start.end(), 0u);
+    for (size_t e = 0; e < n; ++e) ++start[(key[e] >> shift) & kDigitMask];
+    if (start[(key[0] >> shift) & kDigitMask] == n) continue;  // one digit for all: in order
+    uint32_t sum = 0;
+    for (uint32_t& c : start) sum += std::exchange(c, sum);
+    for (uint32_t e : order) next[start[(key[e] >> shift) & kDigitMask]++] = e;
+    order.swap(next);
+  }
+  g.edge_index.by_sharpness = std::move(order);
 }
 
 }  // namespace inkline

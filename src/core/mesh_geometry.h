@@ -68,7 +68,8 @@ EdgeIndex make_edge_index(const MeshGeometry& g);
 void extend_edge_index(MeshGeometry& g, size_t first_vertex, size_t first_edge);
 
 /// Sorts g.edge_index.by_sharpness again, after normal_cos changed (a pose that does not
-/// keep angles).
+/// keep angles, a deforming mesh): the order make_edge_index gives. Leaves an index that does
+/// not list every edge as it is. Linear in the edges (a radix sort).
 void sort_by_sharpness(MeshGeometry& g);
 
 }  // namespace inkline

@@ -49,6 +49,8 @@ Layer final_strokes(const std::vector<HatchStroke>& strokes, const SilhouetteIma
     st.cubic = true;
     st.paint = Paint::Stroke;
     st.width = opt.pen_width_px;
+    if (h.fade < 1.0 && opt.fade == HatchFade::Width) st.width *= h.fade;  // born or dying (§4)
+    if (h.fade < 1.0 && opt.fade == HatchFade::Opacity) st.color.a *= h.fade;
     const std::vector<glm::dvec2> plain = fit_cubic(h.path);
     std::vector<glm::dvec2> wiggled = plain;
     SplitMix64 rng(h.seed);

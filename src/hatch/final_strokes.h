@@ -17,7 +17,8 @@ namespace inkline {
 std::vector<glm::dvec2> fit_cubic(const std::vector<glm::dvec2>& path);
 
 /// The "hatching" layer: a cubic Bézier (Stroke::cubic, Paint::Stroke, black, pen width
-/// opt.pen_width_px) per stroke. A wiggled curve that would touch a silhouette / crease pixel
+/// opt.pen_width_px) per stroke; a stroke with fade < 1 (born or dying, §4) is drawn thinner
+/// or lighter by that factor as opt.fade says. A wiggled curve that would touch a silhouette / crease pixel
 /// or the background is drawn unwiggled, and if that touches too, as the stroke's own path
 /// (a chain of straight cubics), which never does.
 Layer final_strokes(const std::vector<HatchStroke>& strokes, const SilhouetteImage& lines,

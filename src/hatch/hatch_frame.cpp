@@ -1,27 +1,49 @@
 #include "hatch/hatch_frame.h"
 
 #include "core/timer.h"
+#include "hatch/carry_strokes.h"
 #include "hatch/final_strokes.h"
 #include "hatch/tone_error.h"
 #include "raster/silhouette_image.h"
 
 namespace inkline {
 
-HatchFrame hatch_frame(SceneRenderers& renderers, const Camera& cam, glm::dvec3 light_dir,
-                       const std::vector<Stroke>& lines, const HatchOptions& opt,
-                       const std::vector<HatchStroke>* previous) {
+HatchFrame hatch_frame(SceneRenderers& renderers, const MeshGeometry& g, const Camera& cam,
+                       glm::dvec3 light_dir, const std::vector<Stroke>& lines,
+                       const HatchOptions& opt, const std::vector<HatchStroke>* previous) {
   HatchFrame out;
+  const bool coherent = previous != nullptr;
   Timer t;
   const ToneImage tone = renderers.tone().render(cam, light_dir);
   out.ms.emplace_back("tone_image", t.ms());
   t.restart();
-  const DirectionImage direction = renderers.direction().render(cam);
+  const DirectionImage direction = renderers.direction().render(cam, coherent);
   out.ms.emplace_back("direction_image", t.ms());
   t.restart();
   const SilhouetteImage sil = silhouette_image(lines, cam.width, cam.height);
   out.ms.emplace_back("silhouette_image", t.ms());
+  MovedStrokes moved;
+  if (coherent) {  // §4 i: the list moved with the surface
+    t.restart();
+    moved = move_strokes(*previous, g, cam, direction);
+    out.ms.emplace_back("hatch_carry", t.ms());
+  }
   t.restart();
-  HatchPlacement placed = place_strokes(tone, direction, sil, opt, previous);
+  HatchPlacement placed = place_strokes(tone, direction, sil, opt, coherent ? &moved.strokes : nullptr);
+  out.carry = placed.carry;
+  out.carry.off_surface += moved.dropped.off_surface;
+  out.carry.hidden = moved.dropped.hidden;
+  out.carry.lifetime = moved.dropped.lifetime;
+  out.new_strokes = placed.strokes.size() - placed.carry.kept;
+  if (coherent) {  // the new strokes: anchored, born with a lifetime, fading in
+    anchor_strokes(placed.strokes, g, cam, direction);
+    for (size_t i = placed.carry.kept; i < placed.strokes.size(); ++i) {
+      HatchStroke& s = placed.strokes[i];
+      s.frames_left = stroke_lifetime(s.seed, opt);
+      s.age = previous->empty() ? opt.fade_frames : 0;  // a first frame's strokes are grown
+    }
+    for (HatchStroke& s : placed.strokes) s.fade = stroke_fade(s.age, s.frames_left, opt.fade_frames);
+  }
   out.ms.emplace_back("hatch_place", t.ms());
   t.restart();
   out.layer = final_strokes(placed.strokes, sil, tone, opt);

@@ -7,6 +7,7 @@
 
 #include "core/camera.h"
 #include "core/frame.h"
+#include "core/mesh_geometry.h"
 #include "core/stage_times.h"
 #include "options/hatch_options.h"
 #include "hatch/place_strokes.h"
@@ -21,17 +22,22 @@ struct HatchFrame {
   /// Gaussian of tol::kToneErrorBlurSigmaPx: mean absolute difference over object pixels
   /// [0–255] (compare_tone, hatch/tone_error.h).
   double tone_error = 0.0;
-  /// ms of tone_image, direction_image, silhouette_image, hatch_place, hatch_final and
-  /// hatch_tone_error, in that order.
+  CarryCounts carry;                 // what became of the previous frame's strokes (coherent frames)
+  size_t new_strokes = 0;            // strokes placed anew
+  /// ms of tone_image, direction_image, silhouette_image, (hatch_carry,) hatch_place,
+  /// hatch_final and hatch_tone_error, in that order.
   StageTimes ms;
 };
 
-/// Hatches the frame seen by cam with the scene's tone and direction renderers (made with
-/// shading), lit from light_dir (world, towards the light). `lines` are the strokes the frame
-/// draws as its silhouettes and creases (the strokes stop where they meet them). previous
-/// (may be null): the last frame's strokes, their centres moved with the object.
-HatchFrame hatch_frame(SceneRenderers& renderers, const Camera& cam, glm::dvec3 light_dir,
-                       const std::vector<Stroke>& lines, const HatchOptions& opt,
-                       const std::vector<HatchStroke>* previous = nullptr);
+/// Hatches the frame of g seen by cam (near/far set) with the scene's tone and direction
+/// renderers (made with shading), lit from light_dir (world, towards the light). `lines` are
+/// the strokes the frame draws as its silhouettes and creases (the strokes stop where they
+/// meet them). previous: null for a frame drawn on its own (a still, or coherence off);
+/// otherwise the strokes list the frame before handed on (empty for a sequence's first
+/// frame), whose strokes are moved with the surface and placed again first (§4), new strokes
+/// being born with a lifetime and fading in (a first frame's are drawn in full).
+HatchFrame hatch_frame(SceneRenderers& renderers, const MeshGeometry& g, const Camera& cam,
+                       glm::dvec3 light_dir, const std::vector<Stroke>& lines,
+                       const HatchOptions& opt, const std::vector<HatchStroke>* previous = nullptr);
 
 }  // namespace inkline

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 #include "core/errors.h"
 #include "core/random.h"
@@ -50,14 +51,28 @@ class Placer {
     return -1;
   }
 
+  double difference(size_t i) const { return diff_[i]; }
   bool suppressed(size_t i) const { return suppressed_.size() && suppressed_[i]; }
+  // Whether pixel i is within the nearness a carried stroke is held to (the inner share of
+  // the distance: hysteresis, so that strokes placed at the edge of a neighbour's reach the
+  // frame before survive a small move towards it).
+  bool crowded_for_carried(size_t i) const { return suppressed_.size() && suppressed_[i] == 2; }
 
   // Builds the stroke centred on pixel i (§3(3): end points, blur, overdraw check); its path is
   // empty when it has no length.
   HatchStroke build(size_t i) const {
+    const int cx = int(i % size_t(w_)), cy = int(i / size_t(w_));
+    return build(i, {cx + 0.5, cy + 0.5}, opt_.overdraw, nullptr);
+  }
+
+  // The same, from a centre point anywhere in pixel i, with the overdraw limit given. like
+  // (may be null): the stroke this one redraws, which it may barely outgrow: each way, it walks
+  // at most as far as that stroke reached plus opt.carry_growth_px (so its ends move with its
+  // centre, and it is walked the same way round).
+  HatchStroke build(size_t i, glm::dvec2 centre, double overdraw, const HatchStroke* like) const {
     HatchStroke s;
     const int cx = int(i % size_t(w_)), cy = int(i / size_t(w_));
-    s.centre = {cx + 0.5, cy + 0.5};
+    s.centre = centre;
     s.seed = hatch_seed(cx, cy);
     s.tone = tone_.tone[i];
     // Blur profile: a tent across the virtual stroke holding the stroke's real ink (its
@@ -68,22 +83,35 @@ class Placer {
     const double dark = std::max(255.0 - s.tone, 1.0);
     s.blur_half_width = std::clamp(ink / dark, min_half_width(opt_), opt_.max_blur_px);
     s.blur_peak = ink / s.blur_half_width;
-    // End points: 1 px steps along the direction image both ways, stopping before a
-    // silhouette / crease pixel or the background.
-    const glm::dvec2 d0 = dir_.vector_at(cx, cy);
+    // End points: 1 px steps along the direction image (bilinear, so that the path moves
+    // continuously with the centre) both ways, stopping before a silhouette / crease pixel or
+    // the background.
+    glm::dvec2 d0 = dir_.vector_at(cx, cy);
+    // How far to walk towards b (along d0) and towards a [px]: the steps, or for a redrawn
+    // stroke what it reached the frame before plus the growth allowed; the last step of a
+    // walk may be a fraction of one.
+    double reach[2] = {double(opt_.steps), double(opt_.steps)};
+    if (like) {
+      if (like->path.size() >= 2 && glm::dot(d0, like->b() - like->a()) < 0.0) d0 = -d0;
+      reach[0] = std::min(reach[0], like->reach_b + opt_.carry_growth_px);
+      reach[1] = std::min(reach[1], like->reach_a + opt_.carry_growth_px);
+    }
     std::vector<glm::dvec2> side[2];
+    std::vector<double> step[2];  // the length of each step [px]
     for (int sgn = 0; sgn < 2; ++sgn) {
       glm::dvec2 pos = s.centre, prev = sgn == 0 ? d0 : -d0;
-      for (int k = 0; k < opt_.steps; ++k) {
-        const int px = int(std::floor(pos.x)), py = int(std::floor(pos.y));
-        glm::dvec2 d = dir_.vector_at(px, py);
+      for (double walked = 0.0; walked < reach[sgn] - tol::kHatchSamePointPx;) {
+        const double len = std::min(1.0, reach[sgn] - walked);
+        glm::dvec2 d = dir_.vector_near(pos, [this](int x, int y) { return tone_.on_object(x, y); });
         if (glm::dot(d, prev) < 0.0) d = -d;
-        const glm::dvec2 q = pos + d;
+        const glm::dvec2 q = pos + d * len;
         const bool clear = for_each_supercover_pixel(pos, q, w_, h_, [&](int x, int y) {
           return !lines_.at(x, y) && tone_.on_object(x, y);
         });
         if (!clear) break;
         side[sgn].push_back(q);
+        step[sgn].push_back(len);
+        walked += len;
         pos = q;
         prev = d;
       }
@@ -95,11 +123,13 @@ class Placer {
     const glm::dvec2 nrm = perpendicular(eb - ea);
     // Overdraw check, from the centre outwards: the real end is the last search point whose
     // cross-section of the subtract image stays above −overdraw.
-    if (!cross_section_ok(s.centre, nrm, s)) return s;
+    if (!cross_section_ok(s.centre, nrm, s, overdraw)) return s;
     size_t keep[2] = {0, 0};
     for (int sgn = 0; sgn < 2; ++sgn)
-      while (keep[sgn] < side[sgn].size() && cross_section_ok(side[sgn][keep[sgn]], nrm, s)) ++keep[sgn];
-    s.length = double(keep[0] + keep[1]);
+      while (keep[sgn] < side[sgn].size() && cross_section_ok(side[sgn][keep[sgn]], nrm, s, overdraw)) ++keep[sgn];
+    s.reach_b = std::accumulate(step[0].begin(), step[0].begin() + long(keep[0]), 0.0);
+    s.reach_a = std::accumulate(step[1].begin(), step[1].begin() + long(keep[1]), 0.0);
+    s.length = s.reach_a + s.reach_b;
     if (s.length == 0.0) return s;  // no length: path stays empty
     s.path.reserve(keep[0] + keep[1] + 1);
     for (size_t k = keep[1]; k-- > 0;) s.path.push_back(side[1][k]);
@@ -165,14 +195,14 @@ class Placer {
         const double dist = std::abs(glm::dot(c - a, n) - v);
         if (dist >= w) continue;
         diff_[i] -= float(peak * (1.0 - dist / w));
-        if (dist <= near) suppress(i);
+        if (dist <= near) suppress(i, dist <= near * opt_.carry_near_share);
         else if (key_[i] >= 0) set_key(i, key_of(diff_[i]));
       }
   }
 
-  void suppress(size_t i) {
+  void suppress(size_t i, bool inner) {
     if (suppressed_.empty()) suppressed_.assign(diff_.size(), 0);
-    suppressed_[i] = 1;
+    suppressed_[i] = std::max<uint8_t>(suppressed_[i], inner ? 2 : 1);
     key_[i] = -1;
   }
 
@@ -203,14 +233,14 @@ class Placer {
 
   // Whether the subtract image (difference − blurred stroke) stays above −overdraw on the line
   // through p perpendicular to the virtual stroke, over the blur profile's width.
-  bool cross_section_ok(glm::dvec2 p, glm::dvec2 nrm, const HatchStroke& s) const {
+  bool cross_section_ok(glm::dvec2 p, glm::dvec2 nrm, const HatchStroke& s, double overdraw) const {
     const double w = s.blur_half_width, peak = s.blur_peak;
     const int reach = int(std::floor(w));
     for (int o = -reach; o <= reach; ++o) {
       const glm::dvec2 q = p + double(o) * nrm;
       if (!tone_.on_object(int(std::floor(q.x)), int(std::floor(q.y)))) continue;
       const double sub = sample(q) - peak * (1.0 - std::abs(o) / w);
-      if (sub < -opt_.overdraw) return false;
+      if (sub < -overdraw) return false;
     }
     return true;
   }
@@ -277,23 +307,44 @@ HatchPlacement place_strokes(const ToneImage& tone, const DirectionImage& direct
     throw InternalError("inkline: hatching images differ in size");
   Placer placer(tone, direction, lines, opt);
   std::vector<HatchStroke> strokes;
-  size_t rejected = 0, kept = 0;
+  size_t rejected = 0;
+  CarryCounts carry;
 
   // Strokes of the previous frame first, at their (moved) centres (§4 ii–v).
   if (previous) {
     for (const HatchStroke& old : *previous) {
       if (strokes.size() >= opt.max_strokes) break;
       const int x = int(std::floor(old.centre.x)), y = int(std::floor(old.centre.y));
-      if (!tone.on_object(x, y) || lines.at(x, y)) continue;
+      if (!tone.on_object(x, y) || lines.at(x, y)) {
+        ++carry.off_surface;
+        continue;
+      }
       const size_t i = size_t(y) * size_t(tone.width) + size_t(x);
-      if (placer.suppressed(i)) continue;
-      HatchStroke s = placer.build(i);
-      if (s.path.empty() || s.length < opt.min_length_px) continue;
-      if (std::abs(s.length - old.length) > opt.max_length_change * old.length) continue;
+      if (placer.crowded_for_carried(i)) {
+        ++carry.crowded;
+        continue;
+      }
+      if (placer.difference(i) < opt.tolerance * opt.carry_tone_share) {  // dark enough already
+        ++carry.tone;
+        continue;
+      }
+      HatchStroke s = placer.build(i, old.centre, opt.overdraw * opt.carry_overdraw_share, &old);
+      if (s.path.empty() || s.length < opt.min_length_px) {
+        ++carry.overdraw;
+        continue;
+      }
+      if (std::abs(s.length - old.length) > opt.max_length_change * old.length) {
+        ++carry.length;
+        continue;
+      }
       s.seed = old.seed;
+      s.face = old.face;
+      s.bary = old.bary;
+      s.age = old.age;
+      s.frames_left = old.frames_left;
       placer.accept(s);
       strokes.push_back(std::move(s));
-      ++kept;
+      ++carry.kept;
     }
   }
 
@@ -309,7 +360,9 @@ HatchPlacement place_strokes(const ToneImage& tone, const DirectionImage& direct
     placer.accept(s);
     strokes.push_back(std::move(s));
   }
-  return placer.finish(std::move(strokes), rejected, kept);
+  HatchPlacement out = placer.finish(std::move(strokes), rejected, carry.kept);
+  out.carry = carry;
+  return out;
 }
 
 }  // namespace inkline

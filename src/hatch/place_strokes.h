@@ -21,12 +21,33 @@ struct HatchStroke {
   glm::dvec2 centre{0.0};          // centre point: the chosen pixel's centre [output px]
   std::vector<glm::dvec2> path;    // search points from real end a to real end b, 1 px apart
   double length = 0.0;             // total distance moved by the search point [px]
+  double reach_a = 0.0;            // length of the path from the centre to a [px]
+  double reach_b = 0.0;            // and to b
   double tone = 255.0;             // tone image at the centre [0–255]
   double blur_half_width = 0.0;    // of the blur profile [px]
   double blur_peak = 0.0;          // darkness of the blur profile on the stroke [0–255]
   uint64_t seed = 0;               // wiggle seed, from the centre point's coordinates
+  // Across the frames of an animation (pen-and-ink §4; hatch/carry_strokes.h):
+  long face = -1;                  // the face the centre lies on (index), −1: not anchored
+  glm::dvec3 bary{0.0};            // the centre's barycentric coordinates on that face
+  int age = 0;                     // frames it was drawn before this one
+  int frames_left = 0;             // its lifetime: frames it will still be drawn after this one
+  double fade = 1.0;               // the paper's tone value: 1 drawn in full, less when born or dying
   glm::dvec2 a() const { return path.front(); }
   glm::dvec2 b() const { return path.back(); }
+};
+
+/// What became of the previous frame's strokes (pen-and-ink §4 i–v): kept, or dropped and why.
+struct CarryCounts {
+  size_t kept = 0;         // placed again
+  size_t off_surface = 0;  // its surface point left the image or the object, or fell on a line
+  size_t hidden = 0;       // its surface point went behind another part of the surface
+  size_t lifetime = 0;     // its lifetime ran out
+  size_t crowded = 0;      // too near a stroke placed before it (§3(3)'s nearness rule)
+  size_t tone = 0;         // the tone at its centre is met already (lighter now, or strokes before it)
+  size_t overdraw = 0;     // the overdraw check left it too short
+  size_t length = 0;       // its length changed by more than max_length_change
+  size_t dropped() const { return off_surface + hidden + lifetime + crowded + tone + overdraw + length; }
 };
 
 struct HatchPlacement {
@@ -37,6 +58,7 @@ struct HatchPlacement {
                                    // (the figure of merit is compare_tone, hatch/tone_error.h)
   size_t rejected = 0;             // centre points tried and dropped (too short)
   size_t previous_kept = 0;        // strokes of `previous` placed again
+  CarryCounts carry;               // what became of the strokes of `previous`
 };
 
 /// The ink placement credits one stroke with per px of its length: the integral across the
@@ -55,9 +77,11 @@ uint64_t hatch_seed(int x, int y);
 
 /// Places strokes on the object pixels of tone so that the blurred strokes match its
 /// darkness. previous (may be null): strokes of the last frame, their centres already moved
-/// with the object; each is tried first at its centre and kept (with its seed) unless it
-/// falls near a placed stroke, off the object, or its length changes by more than
-/// opt.max_length_change. All three images must have the same size.
+/// with the object (move_strokes); each is tried first, in order, at its centre (not snapped
+/// to the pixel) and kept, with its seed, surface anchor and lifetime, unless it falls near a
+/// placed stroke, off the object or on a line, fails the overdraw check, or its length changes
+/// by more than opt.max_length_change of the last frame's. All three images must have the
+/// same size.
 HatchPlacement place_strokes(const ToneImage& tone, const DirectionImage& direction,
                              const SilhouetteImage& lines, const HatchOptions& opt,
                              const std::vector<HatchStroke>* previous = nullptr);

@@ -42,7 +42,8 @@ std::vector<float> ink_image(const std::vector<Stroke>& strokes, int width, int 
   for (const Stroke& s : strokes) {
     if (s.paint != Paint::Stroke || s.points.empty()) continue;
     pen_coverage(stroke_polyline(s, tol::kFlattenCubicChords), s.width, width, height, cover, touched);
-    for (size_t i : touched) white[i] *= 1.0f - cover[i], cover[i] = 0.0f;
+    const float ink = float(s.color.a);  // a lighter stroke lays down that share of its ink
+    for (size_t i : touched) white[i] *= 1.0f - ink * cover[i], cover[i] = 0.0f;
     touched.clear();
   }
   for (float& v : white) v = 255.0f * (1.0f - v);

@@ -50,7 +50,9 @@ struct Animation {
   /// or a still.
   bool has_frames = false;
   FrameRange frames;
-  double fps = 24.0;  // playback rate of an animated SVG, and the --stats figures [frames/s]
+  /// Playback rate of an animated SVG, the --stats figures, and the clock of deforming
+  /// meshes (<mesh procedural="wave">): frame k is at (k − frames.first) / fps seconds.
+  double fps = 24.0;  // [frames/s]
   Interpolation interpolation = Interpolation::Smooth;
 
   /// Camera channels; a channel without keys keeps the scene camera's value.

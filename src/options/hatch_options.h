@@ -2,6 +2,7 @@
 // Options of pen-and-ink hatching (pen-and-ink paper §3). The paper gives no numbers; the
 // defaults below are inkline's, chosen on the triceratops at 640×480 (docs/pipeline.md).
 #include <cstddef>
+#include <cstdint>
 
 namespace inkline {
 
@@ -15,6 +16,12 @@ struct ToneOptions {
   /// Faces within this dihedral angle share smooth vertex normals; sharper edges stay creased.
   double smooth_angle_deg = 60.0;
 };
+
+/// How a stroke being born or dying is drawn (§4: "we represent these strokes by changing
+/// their thickness"): thinner (the paper's; the ink stays black, so a print or a plotter's
+/// single pen shows it as a finer line), lighter (stroke opacity: smoother to the eye on
+/// screen, but grey ink), or not at all.
+enum class HatchFade : uint8_t { Width, Opacity, Off };
 
 struct HatchOptions {
   bool enabled = false;                 // --hatch
@@ -55,6 +62,36 @@ struct HatchOptions {
   /// more than this fraction (§4 iv).
   double max_length_change = 0.5;       // [1]
   size_t max_strokes = 1000000;         // safety cap
+
+  // Across the frames of an animation (§4, with coherence on; hatch/carry_strokes.h). The
+  // paper gives no numbers: a stroke lives at least min_lifetime frames, plus up to
+  // lifetime_spread more drawn from its seed, so that few strokes die in one frame (with
+  // 24 + [0, 24): about 3 % a frame) and the tone is renewed over about two seconds at 24
+  // frames/s; it fades in over its first fade_frames frames and out over its last. A fading
+  // stroke lays down less ink than placement credited it with: on the triceratops turntable
+  // (docs/accuracy.md, "Hatching across frames") 1 frame raises the tone error 6 % over
+  // placing every frame anew, 2 frames 15 %, 3 frames 23 %; so 1 (half width, born and dying).
+  int min_lifetime = 24;                // [frames]
+  int lifetime_spread = 24;             // [frames]
+  int fade_frames = 1;                  // [frames], 0: no fading
+  HatchFade fade = HatchFade::Width;
+  /// Hysteresis for the strokes carried over (§4 iii–iv hold them to the rules of new ones;
+  /// a stroke placed at the edge of what the rules allow would then die at the least move):
+  /// a carried stroke is crowded out only nearer to a placed one than this share of the
+  /// nearness distance, and its overdraw check allows this multiple of `overdraw`.
+  double carry_near_share = 0.5;        // [1]
+  double carry_overdraw_share = 1.5;    // [1]
+  /// A carried stroke walks from its centre at most as far as it reached the frame before plus
+  /// this, each way, so that its ends move with the surface instead of jumping a step, and a
+  /// stroke cut short grows back slowly. On the triceratops turntable (carried share / strokes
+  /// in frame 20, from 373): 0: 71.5 % / 635 (strokes only shrink, and more are added), 0.05:
+  /// 70.7 % / 579, 0.1: 69.0 % / 531, 0.25: 64.6 % / 472, a whole step: 51.6 % / 400.
+  double carry_growth_px = 0.05;        // [px a frame]
+  /// It is placed again only where the difference at its centre is at least this share of
+  /// `tolerance`: 1, the rule of new strokes (where the tone is met already, as when the light
+  /// turns away, it goes; 0.5 kept 1 % more strokes on the triceratops turntable but left a
+  /// sphere under a turning light 14 % darker than its tone error placed anew, against 5 %).
+  double carry_tone_share = 1.0;        // [1]
 };
 
 }  // namespace inkline

@@ -6,6 +6,7 @@
 #include <optional>
 #include <vector>
 
+#include "hatch/place_strokes.h"
 #include "particles/particles.h"
 #include "stylize/style_frame.h"
 
@@ -21,6 +22,10 @@ struct FrameState {
   /// periodic strokes keep their phase from. Empty for a sequence's first frame.
   ParticleState particles;
   std::vector<uint32_t> silhouette_edges;  // last frame's silhouette edges (randomized detection's start)
+  /// The hatching strokes list of the frame before (pen-and-ink §4), each anchored to the
+  /// surface with its seed, length and lifetime: what hatching places again first. Empty for
+  /// a sequence's first frame, and when hatching is not carried.
+  std::vector<HatchStroke> hatch;
 };
 
 }  // namespace inkline

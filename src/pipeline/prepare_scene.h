@@ -3,12 +3,23 @@
 // and the camera (framing the meshes automatically when the scene gives none).
 #include "core/camera.h"
 #include "core/mesh_geometry.h"
+#include "options/wave_options.h"
 #include "scene/scene.h"
 
 namespace inkline {
 
+/// A scene mesh whose shape changes with time (<mesh procedural="wave">): where its vertices
+/// lie in PreparedScene::geometry and how to make them at a time (pipeline/scene_shape.h).
+struct DeformingMesh {
+  uint32_t mesh = 0;          // index into Scene::meshes
+  uint32_t first_vertex = 0;  // its vertices in geometry, in the order wave_positions makes them
+  glm::dmat4 to_world{1.0};   // fit (of the shape at t = 0), then the mesh's transform
+  WaveOptions wave;
+};
+
 struct PreparedScene {
-  MeshGeometry geometry;
+  MeshGeometry geometry;          // every mesh at rest; a deforming one at t = 0
+  std::vector<DeformingMesh> deforming;
   Camera camera;                  // near/far set from the scene bounds where left at 0
   size_t faces_in_files = 0;      // after triangulation, all meshes
   size_t degenerate_faces = 0;    // dropped entirely
@@ -19,8 +30,9 @@ struct PreparedScene {
   double load_ms = 0.0;
 };
 
-/// Loads every mesh (load_mesh), applies fit and transform, and frames the camera.
-/// Throws InputError for bad meshes or a scene with no faces left.
+/// Loads every mesh (load_mesh; a procedural one is made at t = 0), applies fit and
+/// transform, and frames the camera. Throws InputError for bad meshes or a scene with no
+/// faces left.
 PreparedScene prepare_scene(const Scene& scene);
 
 /// The automatic camera around a sphere: looks at its centre from the direction of the

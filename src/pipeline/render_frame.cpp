@@ -54,6 +54,20 @@ void add_particle_counts(FrameStats& st, const ParticlePaths& pp) {
   st.add_count("particles.links_weighted", double(pp.weighted_links));
 }
 
+void add_hatch_counts(FrameStats& st, const HatchFrame& h) {
+  const CarryCounts& c = h.carry;
+  st.add_count("hatch.carried", double(c.kept));
+  st.add_count("hatch.new", double(h.new_strokes));
+  st.add_count("hatch.dropped.total", double(c.dropped()));
+  st.add_count("hatch.dropped.off_surface", double(c.off_surface));
+  st.add_count("hatch.dropped.hidden", double(c.hidden));
+  st.add_count("hatch.dropped.lifetime", double(c.lifetime));
+  st.add_count("hatch.dropped.crowded", double(c.crowded));
+  st.add_count("hatch.dropped.tone", double(c.tone));
+  st.add_count("hatch.dropped.overdraw", double(c.overdraw));
+  st.add_count("hatch.dropped.length", double(c.length));
+}
+
 void add_counts(FrameStats& st, const MeshGeometry& g, const DetectedEdges& detected,
                 const VisibleSegments& visible, const LinkedPaths& linked) {
   st.add_count("faces", double(g.n_faces()));
@@ -78,6 +92,9 @@ void add_counts(FrameStats& st, const MeshGeometry& g, const DetectedEdges& dete
 // Whether periodic strokes carry their phase from frame to frame (in a sequence).
 bool carries_phase(const FrameOptions& opt) { return opt.particles.coherence && opt.style.any_periodic(); }
 
+// Whether hatch strokes are carried from frame to frame (in a sequence).
+bool carries_hatching(const FrameOptions& opt) { return opt.hatch.enabled && opt.particles.coherence; }
+
 }  // namespace
 
 bool uses_particles(const FrameOptions& opt, const FrameState& state) {
@@ -85,7 +102,7 @@ bool uses_particles(const FrameOptions& opt, const FrameState& state) {
 }
 
 bool carries_state(const FrameOptions& opt) {
-  return carries_phase(opt) || opt.detect.method == DetectMethod::Random;
+  return carries_phase(opt) || carries_hatching(opt) || opt.detect.method == DetectMethod::Random;
 }
 
 FrameResult render_frame(const MeshGeometry& g, const Camera& cam, const FrameOptions& opt,
@@ -155,14 +172,17 @@ FrameResult render_frame(const MeshGeometry& g, const Camera& cam, const FrameOp
 
   if (opt.hatch.enabled) {  // hatching (pen-and-ink §3): under the lines, stopping at them
     t.restart();
-    HatchFrame h = hatch_frame(renderers, cam, opt.light_dir,
-                               out.frame.find(LayerKind::Lines)->strokes, opt.hatch);
+    const bool coherent = state.sequence && carries_hatching(opt);  // §4: the strokes list carried
+    HatchFrame h = hatch_frame(renderers, g, cam, opt.light_dir, out.frame.find(LayerKind::Lines)->strokes,
+                               opt.hatch, coherent ? &state.hatch : nullptr);
     st.add_ms(h.ms);
     st.add_ms("hatch", t.ms());
     st.add_count("hatch_strokes", double(h.strokes.size()));
     st.add_count("tone_error", h.tone_error);
+    if (coherent) add_hatch_counts(st, h);
     out.frame.add_layer(std::move(h.layer));
-    out.hatch_strokes = std::move(h.strokes);
+    out.hatch_strokes = h.strokes;
+    if (coherent) out.state.hatch = std::move(h.strokes);
   }
 
   add_counts(st, g, detected, visible, linked);

@@ -6,6 +6,7 @@
 #include "core/limits.h"
 #include "core/timer.h"
 #include "core/tolerances.h"
+#include "pipeline/scene_shape.h"
 #include "scene/parse_text.h"
 #include "stylize/style_frame.h"
 
@@ -33,8 +34,8 @@ SequencePlan plan_sequence(const Scene& scene) {
 
 Sequence::Sequence(const Scene& scene, const PreparedScene& prepared, const FrameOptions& opt,
                    const SequencePlan& plan)
-    : scene_(scene), rest_(prepared.geometry), opt_(opt), plan_(plan) {
-  spheres_ = animate::mesh_spheres(rest_, scene.meshes.size());
+    : scene_(scene), prepared_(prepared), rest_(prepared.geometry), opt_(opt), plan_(plan) {
+  spheres_ = spheres_over_time(prepared, scene.meshes.size());
   const animate::Sphere rest = animate::moved_bounds(spheres_, {});
   if (scene.camera_given) {
     camera_ = scene.camera;
@@ -54,7 +55,8 @@ Sequence::Sequence(const Scene& scene, const PreparedScene& prepared, const Fram
   state_.sequence = true;
   if (opt_.style.enabled) {  // the distance cue's reference: the timeline's first frame
     const animate::FramePose first = pose(plan_.timeline.first);
-    const MeshGeometry g = first.meshes_move ? animate::pose_geometry(rest_, first.motion) : rest_;
+    const MeshGeometry shaped = shape_at(prepared_, time_of(plan_.timeline.first));
+    const MeshGeometry g = first.meshes_move ? animate::pose_geometry(shaped, first.motion) : shaped;
     state_.first_cues = style_frame(g, camera_of(first, plan_.timeline.first));
   }
 }
@@ -79,15 +81,29 @@ Camera Sequence::camera_of(const animate::FramePose& p, int frame) const {
 
 Camera Sequence::camera_at(int frame) const { return camera_of(pose(frame), frame); }
 
+double Sequence::time_of(int frame) const { return frame_time(plan_.timeline, scene_.animation.fps, frame); }
+
+MeshGeometry Sequence::geometry_at(int frame) const {
+  const animate::FramePose p = pose(frame);
+  const MeshGeometry shaped = shape_at(prepared_, time_of(frame));
+  return p.meshes_move ? animate::pose_geometry(shaped, p.motion) : shaped;
+}
+
 FrameResult Sequence::render(int frame, SceneRenderers& renderers) {
   Timer t;
   const animate::FramePose p = pose(frame);
   const Camera cam = camera_of(p, frame);
-  MeshGeometry moved;
-  if (p.meshes_move) moved = animate::pose_geometry(rest_, p.motion);
-  const MeshGeometry& g = p.meshes_move ? moved : rest_;
-  if (p.meshes_move || renderers_moved_) renderers.move_to(g);
-  renderers_moved_ = p.meshes_move;
+  // The frame's geometry: deforming meshes re-made at the frame's time, then every mesh
+  // moved by its motion; the renderers draw it from now on (the same faces, new positions).
+  const bool deforms = !prepared_.deforming.empty() && time_of(frame) != 0.0;  // t = 0: at rest
+  MeshGeometry shaped, moved;
+  if (deforms) shaped = shape_at(prepared_, time_of(frame));
+  const MeshGeometry& base = deforms ? shaped : rest_;
+  if (p.meshes_move) moved = animate::pose_geometry(base, p.motion);
+  const MeshGeometry& g = p.meshes_move ? moved : base;
+  const bool changed = p.meshes_move || deforms;
+  if (changed || renderers_moved_) renderers.move_to(g);
+  renderers_moved_ = changed;
   FrameOptions opt = opt_;
   opt.light_dir = p.light_dir;
   const double pose_ms = t.ms();

@@ -39,7 +39,7 @@ class Sequence {
            const SequencePlan& plan);
 
   /// Frame k, posed and rendered: renderers (made from prepared.geometry for opt) are moved
-  /// to the frame's geometry when a mesh moves, near and far set for the frame (those the
+  /// to the frame's geometry (geometry_at) when a mesh moves or deforms, near and far set for the frame (those the
   /// scene leaves at 0, from the moved meshes' spheres), and the frame rendered with the
   /// state the sequence hands on, which it then keeps for the next (frames are rendered in
   /// order). Adds ms.pose to the frame's stats. Throws InputError naming the frame when its
@@ -48,6 +48,12 @@ class Sequence {
 
   /// The camera at frame k, near and far set.
   Camera camera_at(int frame) const;
+  /// The time of frame k: (k − the timeline's first frame) / fps [s]; deforming meshes
+  /// (<mesh procedural="wave">) take their shape at it.
+  double time_of(int frame) const;
+  /// The geometry frame k is drawn from: deforming meshes at the frame's time (shape_at),
+  /// then every mesh moved by its motion (animate::pose_geometry). render() draws this.
+  MeshGeometry geometry_at(int frame) const;
   const SequencePlan& plan() const { return plan_; }
   /// What each frame is handed: the distance cue's reference, the cues of the timeline's
   /// first frame (frames may so be rendered in any order, or from the middle, alike), and
@@ -60,12 +66,13 @@ class Sequence {
   Camera camera_of(const animate::FramePose& pose, int frame) const;
 
   const Scene& scene_;
+  const PreparedScene& prepared_;  // the meshes at rest, and which of them deform
   const MeshGeometry& rest_;
   FrameOptions opt_;
   SequencePlan plan_;
   Camera camera_;  // the scene's, or the automatic one; near/far as the scene gives them
   animate::TurnAxis axis_;
-  std::vector<animate::Sphere> spheres_;  // per mesh, at rest
+  std::vector<animate::Sphere> spheres_;  // per mesh, at rest (a deforming one: at every time)
   FrameState state_;
   bool renderers_moved_ = false;  // the renderers hold a moved pose, not the rest geometry
 };

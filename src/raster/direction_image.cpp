@@ -1,6 +1,8 @@
 #include "raster/direction_image.h"
 
+#include <bit>
 #include <cmath>
+#include <memory>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -61,6 +63,24 @@ void main() {
 }
 )";
 
+// The face pass: ID = 1 + the triangle's index (ShadedMesh draws the faces in order), as
+// RGBA bytes read back as a little-endian 32-bit word.
+const char* kFaceVs = R"(#version 330 core
+layout(location = 0) in vec3 position;
+uniform mat4 mvp;
+void main() { gl_Position = mvp * vec4(position, 1.0); }
+)";
+const char* kFaceFs = R"(#version 330 core
+out vec4 color;
+void main() {
+  uint id = 1u + uint(gl_PrimitiveID);
+  color = vec4(uvec4(id & 255u, (id >> 8) & 255u, (id >> 16) & 255u, id >> 24)) / 255.0;
+}
+)";
+
+static_assert(std::endian::native == std::endian::little,
+              "face IDs are read back as little-endian words");
+
 }  // namespace
 
 glm::dvec2 DirectionImage::vector_at(int x, int y) const {
@@ -72,6 +92,7 @@ struct DirectionRenderer::Impl {
   explicit Impl(const ShadedMesh& m) : mesh(m), program(kVs, kFs) {}
   const ShadedMesh& mesh;
   gl::Program program;
+  std::unique_ptr<gl::Program> faces;  // made when first asked for
   gl::Framebuffer fbo;
 };
 
@@ -90,7 +111,7 @@ DirectionRenderer::~DirectionRenderer() {
   impl_.reset();
 }
 
-DirectionImage DirectionRenderer::render(const Camera& cam) {
+DirectionImage DirectionRenderer::render(const Camera& cam, bool with_faces) {
   GlContext& context = shared_gl_context();
   context.make_current();
   Impl& m = *impl_;
@@ -120,6 +141,17 @@ DirectionImage DirectionRenderer::render(const Camera& cam) {
   for (size_t i = 0; i < rgba.size(); ++i)
     if (rgba[i].a != 0 && rgba[i].b != 0)
       img.angle_deg[i] = float((rgba[i].r + 256.0 * rgba[i].g) / 65535.0 * 180.0 - 90.0);
+  if (with_faces) {
+    if (!m.faces) m.faces = std::make_unique<gl::Program>(kFaceVs, kFaceFs);
+    gl::Framebuffer::clear(glm::vec4(0.0f));
+    m.faces->use();
+    glUniformMatrix4fv(m.faces->uniform("mvp"), 1, GL_FALSE, glm::value_ptr(mvp));
+    m.mesh.draw();
+    img.face_ids = gl::read_words_top_down(cam.width, cam.height);
+    gl::check("drawing the face image");
+    if (img.face_ids.size() != size_t(cam.width) * size_t(cam.height))
+      throw InternalError("inkline: face image of the wrong size");
+  }
   return img;
 }
 

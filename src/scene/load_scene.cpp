@@ -33,6 +33,7 @@
 #include "scene/parse_text.h"
 #include "scene/settings.h"
 #include "scene/style_files.h"
+#include "scene/wave_surface.h"
 
 namespace inkline {
 namespace {
@@ -272,11 +273,21 @@ std::string resolve_mesh_path(const std::string& scene_file, const std::string& 
   return (std::filesystem::path(scene_file).parent_path() / p).lexically_normal().string();
 }
 
-/// <mesh file="…" fit="true|false" style…> transforms… </mesh>
+/// <mesh file="…" fit="true|false" style…> transforms… </mesh>, or a mesh made in code
+/// instead of a file: <mesh procedural="wave" size cells amplitude …> (the wave's attributes
+/// are read only then, so that on a file mesh they are unknown).
 void read_mesh(ElementReader& r, Scene& scene) {
   SceneMesh mesh;
   read_settings(r, mesh_settings(), mesh, "mesh");
-  mesh.file = resolve_mesh_path(scene.source, mesh.file);
+  if (mesh.file.empty() && mesh.procedural.empty())
+    r.fail("missing required attribute 'file' (or 'procedural', a mesh made by inkline)");
+  if (!mesh.file.empty() && !mesh.procedural.empty())
+    r.fail("procedural", "a mesh is either a file or procedural: give one of 'file' and 'procedural'");
+  if (!mesh.file.empty()) mesh.file = resolve_mesh_path(scene.source, mesh.file);
+  if (mesh.procedural == "wave") {
+    read_settings(r, wave_settings(), mesh, "mesh");
+    if (const std::string problem = wave_problem(mesh.wave); !problem.empty()) r.fail("wavelength", problem);
+  }
   read_settings(r, style_choice_settings(), mesh.style, "");
   read_children(r, kTransformElements, mesh.transform);
   if (glm::determinant(glm::dmat3(mesh.transform)) <= 0.0)

@@ -1,6 +1,7 @@
 #include "scene/procedural_mesh.h"
 
 #include "core/math.h"
+#include "scene/wave_surface.h"
 
 #include <cmath>
 #include <vector>
@@ -14,6 +15,20 @@ using VH = Mesh::VertexHandle;
 void add_quad(Mesh& m, VH a, VH b, VH c, VH d) {  // counter-clockwise seen from outside
   m.add_face(a, b, c);
   m.add_face(a, c, d);
+}
+
+// A grid of cells × cells quads on the (cells + 1)² points, row by row (point i + j·(cells + 1)
+// is column i of row j): two triangles a quad, quad (i, j) giving faces 2·(i + j·cells) and
+// the next, counter-clockwise seen from +z when the rows run along +y.
+Mesh grid_mesh(const std::vector<glm::dvec3>& points, int cells) {
+  Mesh m;
+  std::vector<VH> v;
+  v.reserve(points.size());
+  for (const glm::dvec3& p : points) v.push_back(m.add_vertex(P(p.x, p.y, p.z)));
+  auto at = [&](int i, int j) { return v[size_t(j * (cells + 1) + i)]; };
+  for (int j = 0; j < cells; ++j)
+    for (int i = 0; i < cells; ++i) add_quad(m, at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
+  return m;
 }
 
 }  // namespace
@@ -78,17 +93,14 @@ Mesh make_torus(double R, double r, int segments, int tube_segments) {
 }
 
 Mesh make_plane(double side, int cells) {
-  Mesh m;
-  std::vector<VH> v;
+  std::vector<glm::dvec3> p;
   for (int j = 0; j <= cells; ++j)
     for (int i = 0; i <= cells; ++i)
-      v.push_back(m.add_vertex(P(side * (double(i) / cells - 0.5),
-                                 side * (double(j) / cells - 0.5), 0.0)));
-  auto at = [&](int i, int j) { return v[size_t(j * (cells + 1) + i)]; };
-  for (int j = 0; j < cells; ++j)
-    for (int i = 0; i < cells; ++i) add_quad(m, at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
-  return m;
+      p.push_back({side * (double(i) / cells - 0.5), side * (double(j) / cells - 0.5), 0.0});
+  return grid_mesh(p, cells);
 }
+
+Mesh make_wave(const WaveOptions& o, double t_s) { return grid_mesh(wave_positions(o, t_s), o.cells); }
 
 void append_mesh(Mesh& dst, const Mesh& src, double scale, const OpenMesh::Vec3d& offset) {
   std::vector<VH> map;

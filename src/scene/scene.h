@@ -12,6 +12,7 @@
 #include "options/animation.h"
 #include "options/frame_options.h"
 #include "options/style.h"
+#include "options/wave_options.h"
 
 namespace inkline {
 
@@ -23,6 +24,10 @@ struct StyleChoice {
 
 struct SceneMesh {
   std::string file;             // path as resolved (relative to the scene file's folder)
+  /// A mesh made in code instead of read from a file: "wave" (a surface deformed over time:
+  /// <mesh procedural="wave">, made at t = (frame − first frame) / fps). Empty: the file.
+  std::string procedural;
+  WaveOptions wave;             // procedural "wave": its size, grid and waves
   glm::dmat4 transform{1.0};    // applied after fit
   bool fit = false;             // centre the bounding box at the origin, largest side 1
   StyleChoice style;            // <mesh style silhouette-style …>

@@ -396,6 +396,26 @@ std::vector<Setting<Scene>> make_scene_settings() {
   t.push_back(number<S>({"hatch", "wiggle", "--hatch-wiggle", kHatching}, px1000, "px",
                         "displacement of the Bézier control points",
                         [](auto& s) -> auto& { return s.frame.hatch.wiggle_px; }));
+  const Range frames{0.0, double(limits::kMaxFrameNumber)};
+  t.push_back(whole<S>({"hatch", "lifetime", "--hatch-lifetime", kHatching}, frames, "frames",
+                       "animations with coherence: a hatch stroke lives at least this many "
+                       "frames after its first before it fades out and is replaced",
+                       [](auto& s) -> auto& { return s.frame.hatch.min_lifetime; }));
+  t.push_back(whole<S>({"hatch", "lifetime-spread", "--hatch-lifetime-spread", kHatching}, frames, "frames",
+                       "plus up to this many more, drawn from its position, so that strokes do "
+                       "not die together",
+                       [](auto& s) -> auto& { return s.frame.hatch.lifetime_spread; }));
+  t.push_back(choice<S>({"hatch", "fade", "--hatch-fade", kHatching}, {"width", "opacity", "off"},
+                        "how a stroke being born or dying is drawn: thinner (the paper's; black "
+                        "ink), lighter, or like the others",
+                        [](auto& s) -> auto& { return s.frame.hatch.fade; },
+                        [](const string& w) {
+                          return w == "width" ? HatchFade::Width : w == "opacity" ? HatchFade::Opacity : HatchFade::Off;
+                        },
+                        [](HatchFade f) { return f == HatchFade::Width ? "width" : f == HatchFade::Opacity ? "opacity" : "off"; }));
+  t.push_back(whole<S>({"hatch", "fade-frames", "--hatch-fade-frames", kHatching}, Range{0.0, 1000.0}, "frames",
+                       "a stroke fades in over its first this many frames and out over its last",
+                       [](auto& s) -> auto& { return s.frame.hatch.fade_frames; }));
 
   // <animation>: the timeline and the shorthands; --frames picks the frames rendered.
   {
@@ -421,7 +441,9 @@ std::vector<Setting<Scene>> make_scene_settings() {
     t.push_back(std::move(s));
   }
   t.push_back(number<S>({"animation", "fps", "--fps", kAnimation}, Range{0.0, limits::kMaxFps, true, false},
-                        "frames/s", "frames per second of an animated SVG's playback",
+                        "frames/s",
+                        "frames per second of an animated SVG's playback, and the clock of a "
+                        "procedural wave: frame k is at (k − first) / fps seconds",
                         [](auto& s) -> auto& { return s.animation.fps; }));
   t.push_back(choice<S>({"animation", "interpolation", "", kAnimation}, {"linear", "smooth"},
                         "how keys are joined: linear, or smooth (cubic Hermite with Catmull–Rom "
@@ -447,8 +469,9 @@ std::vector<Setting<Scene>> make_scene_settings() {
                         [](auto& s) -> auto& { return s.animation.light_turn_deg; }));
   t.push_back(choice<S>({"animation", "coherence", "--coherence", kAnimation}, {"on", "off"},
                         "on: periodic strokes (dashes, wiggles) keep their phase from frame to "
-                        "frame (silhouette particles, Bourdev); off: each frame starts every "
-                        "stroke's pattern anew, seeded by its first point",
+                        "frame (silhouette particles, Bourdev) and hatch strokes stay on the "
+                        "surface (pen-and-ink §4); off: each frame starts every stroke's pattern "
+                        "anew, seeded by its first point, and places its hatching anew",
                         [](auto& s) -> auto& { return s.frame.particles.coherence; },
                         [](const string& w) { return w == "on"; },
                         [](bool on) { return on ? "on" : "off"; }));
@@ -532,15 +555,57 @@ std::vector<Setting<Scene>> make_scene_settings() {
 std::vector<Setting<SceneMesh>> make_mesh_settings() {
   using M = SceneMesh;
   std::vector<Setting<M>> t;
-  Setting<M> file = text<M>({"mesh", "file", "", ""}, SettingType::Path,
-                            "OFF, OBJ, PLY or STL file, relative to the scene file's folder",
-                            [](auto& m) -> auto& { return m.file; });
-  file.required = true;
-  t.push_back(std::move(file));
+  t.push_back(text<M>({"mesh", "file", "", ""}, SettingType::Path,
+                      "OFF, OBJ, PLY or STL file, relative to the scene file's folder; a mesh "
+                      "has either a file or procedural",
+                      [](auto& m) -> auto& { return m.file; }));
+  t.push_back(choice<M>({"mesh", "procedural", "", ""}, {"wave"},
+                        "a mesh made by inkline instead of a file: wave, a square of waves that "
+                        "moves from frame to frame (its attributes: the next table)",
+                        [](auto& m) -> auto& { return m.procedural; }, [](const string& w) { return w; },
+                        [](const string& w) { return w; }));
   t.push_back(boolean<M>({"mesh", "fit", "", ""},
                          "first move the bounding-box centre to the origin and scale uniformly "
                          "so that the largest bounding-box side is 1",
                          [](auto& m) -> auto& { return m.fit; }));
+  return t;
+}
+
+std::vector<Setting<SceneMesh>> make_wave_settings() {
+  using M = SceneMesh;
+  const Range length{0.0, 1e6, true, false};
+  std::vector<Setting<M>> t;
+  t.push_back(number<M>({"mesh", "size", "", ""}, length, "world units",
+                        "side of the square, centred at the origin in the z = 0 plane",
+                        [](auto& m) -> auto& { return m.wave.size; }));
+  t.push_back(whole<M>({"mesh", "cells", "", ""}, Range{1.0, double(limits::kMaxWaveCells)}, "",
+                       "grid cells along each side (2 · cells² triangles)",
+                       [](auto& m) -> auto& { return m.wave.cells; }));
+  t.push_back(number<M>({"mesh", "amplitude", "", ""}, Range{0.0, 1e6}, "world units",
+                        "the main wave's amplitude, half its crest-to-trough height (the other "
+                        "waves' are smaller)",
+                        [](auto& m) -> auto& { return m.wave.amplitude; }));
+  t.push_back(number<M>({"mesh", "wavelength", "", ""}, length, "world units",
+                        "the main wave's length, crest to crest; at least 5 cells (5 · size / cells)",
+                        [](auto& m) -> auto& { return m.wave.wavelength; }));
+  t.push_back(number<M>({"mesh", "direction", "", ""}, Range{-360.0, 360.0}, "degrees",
+                        "where the main wave travels in the xy plane: 0 = +x, 90 = +y "
+                        "(counter-clockwise seen from +z)",
+                        [](auto& m) -> auto& { return m.wave.direction_deg; }));
+  t.push_back(whole<M>({"mesh", "waves", "", ""}, Range{1.0, 16.0}, "",
+                       "how many waves: the main one and waves − 1 shorter ones (0.4 to 0.9 of "
+                       "its length, amplitude in proportion to the length squared)",
+                       [](auto& m) -> auto& { return m.wave.waves; }));
+  t.push_back(number<M>({"mesh", "spread", "", ""}, Range{0.0, 90.0}, "degrees",
+                        "the other waves travel within this of the main direction, either way",
+                        [](auto& m) -> auto& { return m.wave.spread_deg; }));
+  t.push_back(number<M>({"mesh", "period", "", ""}, length, "seconds",
+                        "the main wave's period; the others' follow deep-water dispersion "
+                        "(ω = sqrt(g·k)), so longer waves travel faster",
+                        [](auto& m) -> auto& { return m.wave.period_s; }));
+  t.push_back(whole<M>({"mesh", "seed", "", ""}, Range{0.0, 1e9}, "",
+                       "picks the other waves' lengths, directions and phases",
+                       [](auto& m) -> auto& { return m.wave.seed; }));
   return t;
 }
 
@@ -828,6 +893,10 @@ const std::vector<Setting<SceneMesh>>& mesh_settings() {
   static const std::vector<Setting<SceneMesh>> table = make_mesh_settings();
   return table;
 }
+const std::vector<Setting<SceneMesh>>& wave_settings() {
+  static const std::vector<Setting<SceneMesh>> table = make_wave_settings();
+  return table;
+}
 const std::vector<Setting<StyleChoice>>& style_choice_settings() {
   static const std::vector<Setting<StyleChoice>> table = make_style_choice_settings();
   return table;
@@ -861,7 +930,7 @@ std::string markdown_table(const std::vector<SettingRow>& rows) {
 }
 
 const std::vector<std::string>& documented_elements() {
-  static const std::vector<std::string> elements = {"inkline", "mesh", "camera", "light", "lines",
+  static const std::vector<std::string> elements = {"inkline", "mesh", "wave", "camera", "light", "lines",
                                                     "link", "output", "file", "hatch", "animation",
                                                     "camera-key", "light-key", "mesh-key", "style",
                                                     "style-choice"};
@@ -872,6 +941,8 @@ std::vector<SettingRow> element_rows(const std::string& element) {
   std::vector<SettingRow> rows;
   if (element == "mesh") {
     add_rows(rows, mesh_settings(), "mesh");
+  } else if (element == "wave") {  // <mesh procedural="wave">'s own attributes
+    add_rows(rows, wave_settings(), "mesh");
   } else if (element == "style") {
     add_rows(rows, style_settings(), "style");
   } else if (element == "camera-key" || element == "light-key" || element == "mesh-key") {

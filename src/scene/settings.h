@@ -87,6 +87,9 @@ struct Setting {
 const std::vector<Setting<Scene>>& scene_settings();
 /// The attributes of <mesh> (its style choices are style_choice_settings()).
 const std::vector<Setting<SceneMesh>>& mesh_settings();
+/// The attributes of <mesh procedural="wave"> (SceneMesh::wave), read only from such a mesh
+/// (documented as the element "wave").
+const std::vector<Setting<SceneMesh>>& wave_settings();
 /// The style choice attributes of <lines> and <mesh>: style, silhouette-style, border-style,
 /// crease-style (element empty: they belong to either).
 const std::vector<Setting<StyleChoice>>& style_choice_settings();
@@ -129,7 +132,7 @@ struct SettingRow {
 };
 std::string markdown_table(const std::vector<SettingRow>& rows);
 
-/// The rows of one element's attributes ("camera", "mesh", "style", "style-choice", …).
+/// The rows of one element's attributes ("camera", "mesh", "wave", "style", "style-choice", …).
 /// Throws InternalError for an element no table has.
 std::vector<SettingRow> element_rows(const std::string& element);
 /// The elements element_rows() knows, in docs order.

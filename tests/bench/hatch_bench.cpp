@@ -68,7 +68,7 @@ void hatch(benchmark::State& state, const std::string& part) {
   double strokes = 0, error = 0;
   for (auto _ : state) {
     if (part == "all") {
-      HatchFrame h = hatch_frame(r, cam, light, lines, opt);
+      HatchFrame h = hatch_frame(r, f->scene.geometry, cam, light, lines, opt);
       strokes = double(h.strokes.size());
       error = h.tone_error;
       benchmark::DoNotOptimize(h);

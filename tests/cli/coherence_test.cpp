@@ -24,18 +24,12 @@ const std::string kTriceratops = INKLINE_SOURCE_DIR "/samples/meshes/triceratops
 // The issue's turntable: the foundation camera, 2° a frame.
 const std::string kTurntable = " --fit --eye 2.5,-2.5,1.8 --up 0,0,1 --fov 35 --size 512x512 --turntable 40";
 
-std::string frame_file(const std::string& dir, const std::string& prefix, int k) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%04d", k);
-  return dir + "/" + prefix + buf + ".svg";
-}
-
 // The jumped share of each frame pair of frames 1..n written as dir/prefix-####.svg.
 std::vector<double> jumped(const std::string& dir, const std::string& prefix, int n, double period = 16.0) {
   std::vector<double> out;
-  std::vector<glm::dvec2> before = test::dash_centres(frame_file(dir, prefix, 1));
+  std::vector<glm::dvec2> before = test::dash_centres(test::frame_file(dir, prefix, 1));
   for (int k = 2; k <= n; ++k) {
-    const std::vector<glm::dvec2> next = test::dash_centres(frame_file(dir, prefix, k));
+    const std::vector<glm::dvec2> next = test::dash_centres(test::frame_file(dir, prefix, k));
     EXPECT_FALSE(next.empty()) << "frame " << k;
     out.push_back(test::jumped_share(before, next, period / 8.0));
     before = next;
@@ -44,22 +38,6 @@ std::vector<double> jumped(const std::string& dir, const std::string& prefix, in
 }
 
 double mean(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0) / double(v.size()); }
-
-// A UV sphere as an OFF file: its outline does not move as it turns about z, while the
-// edges that make it do.
-std::string sphere_file(const std::string& dir) {
-  const std::string path = dir + "/sphere.off";
-  const Mesh m = make_uv_sphere(0.5, 96, 48);
-  std::ofstream f(path);
-  f << "OFF\n" << m.n_vertices() << ' ' << m.n_faces() << " 0\n";
-  for (auto v : m.vertices()) f << m.point(v)[0] << ' ' << m.point(v)[1] << ' ' << m.point(v)[2] << '\n';
-  for (auto fh : m.faces()) {
-    f << "3";
-    for (auto v : m.fv_range(fh)) f << ' ' << v.idx();
-    f << '\n';
-  }
-  return path;
-}
 
 }  // namespace
 
@@ -73,7 +51,7 @@ TEST(dash_crawl, jumped_share_counts_centres_with_no_neighbour_before) {
 
 TEST(coherence, dashes_hold_still_where_the_outline_does) {
   const std::string dir = test::fresh_dir("coherence-sphere");
-  const std::string mesh = sphere_file(dir);
+  const std::string mesh = test::write_sphere_off(dir);
   for (const char* mode : {"on", "off"}) {
     const auto r = run_inkline("render " + mesh + kTurntable + " --frames 1-20 --style dashed --coherence " +
                                    mode + " -o " + mode + "-####.svg",
@@ -114,7 +92,7 @@ TEST(coherence, non_stretching_dashes_keep_their_period_through_a_zoom) {
   ASSERT_EQ(r.code, 0) << r.output;
   for (int k = 1; k <= 12; ++k) {
     // Every dash is half the period long on screen, whatever the zoom (within 1 %).
-    const std::vector<double> lengths = test::dash_lengths(frame_file(dir, "z-", k));
+    const std::vector<double> lengths = test::dash_lengths(test::frame_file(dir, "z-", k));
     ASSERT_GT(lengths.size(), 20u) << "frame " << k;
     for (double len : lengths) EXPECT_NEAR(len, 8.0, 0.08) << "frame " << k;
   }
@@ -126,15 +104,15 @@ TEST(coherence, resume_renders_what_an_uninterrupted_run_does) {
   const std::string cmd = "render " + kTriceratops + kTurntable + " --frames 1-8 --style dashed -o r-####.svg";
   ASSERT_EQ(run_inkline(cmd, dir).code, 0);
   std::vector<std::string> whole;
-  for (int k = 1; k <= 8; ++k) whole.push_back(test::slurp(frame_file(dir, "r-", k)));
-  for (int k = 5; k <= 8; ++k) fs::remove(frame_file(dir, "r-", k));
+  for (int k = 1; k <= 8; ++k) whole.push_back(test::slurp(test::frame_file(dir, "r-", k)));
+  for (int k = 5; k <= 8; ++k) fs::remove(test::frame_file(dir, "r-", k));
   ASSERT_EQ(run_inkline(cmd + " --resume", dir).code, 0);
-  for (int k = 1; k <= 8; ++k) EXPECT_EQ(test::slurp(frame_file(dir, "r-", k)), whole[size_t(k - 1)]) << "frame " << k;
+  for (int k = 1; k <= 8; ++k) EXPECT_EQ(test::slurp(test::frame_file(dir, "r-", k)), whole[size_t(k - 1)]) << "frame " << k;
 }
 
 TEST(coherence, a_sine_wave_outline_holds_still_on_a_turning_sphere) {
   const std::string dir = test::fresh_dir("coherence-sine");
-  const std::string mesh = sphere_file(dir);
+  const std::string mesh = test::write_sphere_off(dir);
   for (const char* mode : {"on", "off"}) {
     const auto r = run_inkline("render " + mesh + kTurntable + " --frames 1-4 --style sine --coherence " + mode +
                                    " -o " + mode + "-####.svg",
@@ -144,8 +122,8 @@ TEST(coherence, a_sine_wave_outline_holds_still_on_a_turning_sphere) {
   DiffOptions d;
   d.tol_px = 0.5;
   for (int k = 2; k <= 4; ++k) {
-    const auto on = diff_geometry(read_svg_geometry(frame_file(dir, "on-", k - 1)), read_svg_geometry(frame_file(dir, "on-", k)), d);
-    const auto off = diff_geometry(read_svg_geometry(frame_file(dir, "off-", k - 1)), read_svg_geometry(frame_file(dir, "off-", k)), d);
+    const auto on = diff_geometry(read_svg_geometry(test::frame_file(dir, "on-", k - 1)), read_svg_geometry(test::frame_file(dir, "on-", k)), d);
+    const auto off = diff_geometry(read_svg_geometry(test::frame_file(dir, "off-", k - 1)), read_svg_geometry(test::frame_file(dir, "off-", k)), d);
     EXPECT_GT(on.f1, 0.99) << "frame " << k;
     EXPECT_LT(off.f1, 0.9) << "frame " << k;
   }

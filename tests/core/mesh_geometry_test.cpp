@@ -5,10 +5,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "animate/pose_geometry.h"
+#include "core/random.h"
 #include "scene/build_geometry.h"
 #include "scene/procedural_mesh.h"
 #include "support/scenes.h"
@@ -94,4 +96,30 @@ TEST(edge_index, kept_by_posing) {
   EXPECT_EQ(squashed.edge_index.vertex_edges, rest.edge_index.vertex_edges);
   EXPECT_NE(squashed.edge_index.by_sharpness, rest.edge_index.by_sharpness);
   EXPECT_EQ(squashed.edge_index.by_sharpness, make_edge_index(squashed).by_sharpness);
+}
+
+// Sorting again gives the order made from scratch (sharpness key, then index), whatever the
+// keys: ties, -0 and +0, NaN (flat), borders, and keys of every sign and size.
+TEST(edge_index, sorting_again_is_the_order_made_from_scratch) {
+  MeshGeometry g = test::geometry_of({{make_uv_sphere(0.5, 24, 12)}, {make_plane(1.0, 4), 1.0, {3, 0, 0}}});
+  SplitMix64 rng(7);
+  const double specials[] = {0.0, -0.0, 1.0, -1.0, std::nan(""), 1e-300, -1e-300, 0.5, 0.5, -0.75};
+  for (size_t e = 0; e < g.edges.size(); ++e) {
+    if (g.edges[e].f1 == MeshEdge::kNoFace) continue;  // borders stay first
+    const uint64_t r = rng.next();
+    g.edges[e].normal_cos = r % 3 == 0 ? specials[r % 10] : rng.uniform_pm1();
+  }
+  sort_by_sharpness(g);
+  expect_consistent(g);
+  EXPECT_EQ(g.edge_index.by_sharpness, make_edge_index(g).by_sharpness);
+  std::vector<uint32_t> reference(g.edges.size());
+  for (uint32_t e = 0; e < reference.size(); ++e) reference[e] = e;
+  std::sort(reference.begin(), reference.end(), [&](uint32_t a, uint32_t b) {
+    const double ka = sharpness_key(g.edges[a]), kb = sharpness_key(g.edges[b]);
+    return ka < kb || (ka == kb && a < b);
+  });
+  EXPECT_EQ(g.edge_index.by_sharpness, reference);
+  MeshGeometry empty;
+  sort_by_sharpness(empty);  // nothing to sort
+  EXPECT_TRUE(empty.edge_index.by_sharpness.empty());
 }

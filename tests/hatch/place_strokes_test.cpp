@@ -164,12 +164,24 @@ TEST(place_strokes, previous_strokes_are_placed_again_first) {
   Images im = make(120, 100, [](int x, int) { return 60 + x; }, [](int, int) { return true; }, 10.0f);
   const HatchPlacement first = place_strokes(im.tone, im.dir, im.lines, HatchOptions{});
   ASSERT_GT(first.strokes.size(), 20u);
-  const HatchPlacement again = place_strokes(im.tone, im.dir, im.lines, HatchOptions{}, &first.strokes);
-  // Same images: every previous stroke is rebuilt exactly, in order, before any new one.
+  // Same images and no growth: every previous stroke is rebuilt exactly, in order, before any
+  // new one.
+  HatchOptions still;
+  still.carry_growth_px = 0.0;
+  const HatchPlacement again = place_strokes(im.tone, im.dir, im.lines, still, &first.strokes);
   EXPECT_EQ(again.previous_kept, first.strokes.size());
   for (size_t i = 0; i < first.strokes.size(); ++i) {
     EXPECT_EQ(again.strokes[i].path, first.strokes[i].path);
     EXPECT_EQ(again.strokes[i].seed, first.strokes[i].seed);
+  }
+  // With the default growth a stroke cut short (here by the image's edge, within a pixel of
+  // it) may reach carry_growth_px further each way, no more.
+  const HatchOptions grow;
+  const HatchPlacement grown = place_strokes(im.tone, im.dir, im.lines, grow, &first.strokes);
+  EXPECT_EQ(grown.previous_kept, first.strokes.size());
+  for (size_t i = 0; i < first.strokes.size(); ++i) {
+    EXPECT_GE(grown.strokes[i].length, first.strokes[i].length);
+    EXPECT_LE(grown.strokes[i].length, first.strokes[i].length + 2 * grow.carry_growth_px + 1e-9);
   }
 }
 

@@ -155,7 +155,7 @@ TEST(load_scene, samples_load) {
     ASSERT_FALSE(s.meshes.empty());
     EXPECT_TRUE(s.camera_given);
     EXPECT_FALSE(s.output.patterns().empty());
-    if (fs::exists(samples / "meshes")) {
+    if (fs::exists(samples / "meshes") && s.meshes[0].procedural.empty()) {
       EXPECT_TRUE(fs::exists(s.meshes[0].file)) << s.meshes[0].file;
     }
   }
@@ -259,6 +259,32 @@ INSTANTIATE_TEST_SUITE_P(
                  "attribute 'crease-angle'"},
         BadScene{"bad_kind", "<lines kinds=\"silhouette,outline\"/>", 3, "attribute 'kinds'"},
         BadScene{"bad_fit", "<mesh file=\"m.off\" fit=\"yes\"/>", 3, "attribute 'fit'"},
+        BadScene{"bad_procedural", "<mesh procedural=\"sea\"/>", 3,
+                 "attribute 'procedural' of <mesh>: expected one of 'wave', got 'sea'"},
+        BadScene{"file_and_procedural", "<mesh file=\"m.off\" procedural=\"wave\"/>", 3,
+                 "attribute 'procedural' of <mesh>: a mesh is either a file or procedural"},
+        BadScene{"wave_attribute_on_a_file", "<mesh file=\"m.off\" cells=\"8\"/>", 3,
+                 "<mesh>: unknown attribute 'cells'"},
+        BadScene{"wave_cells_too_many", "<mesh procedural=\"wave\" cells=\"5000\"/>", 3,
+                 "attribute 'cells' of <mesh>: must be from 1 to 1024, got 5000"},
+        BadScene{"wave_cells_fraction", "<mesh procedural=\"wave\" cells=\"9.5\"/>", 3,
+                 "attribute 'cells' of <mesh>: must be a whole number, got 9.5"},
+        BadScene{"wave_cells_zero", "<mesh procedural=\"wave\" cells=\"0\"/>", 3, "attribute 'cells' of <mesh>"},
+        BadScene{"wave_amplitude_nan", "<mesh procedural=\"wave\" amplitude=\"nan\"/>", 3,
+                 "attribute 'amplitude' of <mesh>: 'nan' is not a finite number"},
+        BadScene{"wave_amplitude_negative", "<mesh procedural=\"wave\" amplitude=\"-0.1\"/>", 3,
+                 "attribute 'amplitude' of <mesh>: must be from 0 to"},
+        BadScene{"wave_size_zero", "<mesh procedural=\"wave\" size=\"0\"/>", 3, "attribute 'size' of <mesh>"},
+        BadScene{"wave_period_zero", "<mesh procedural=\"wave\" period=\"0\"/>", 3,
+                 "attribute 'period' of <mesh>: must be greater than 0"},
+        BadScene{"wave_too_many_waves", "<mesh procedural=\"wave\" waves=\"17\"/>", 3,
+                 "attribute 'waves' of <mesh>: must be from 1 to 16, got 17"},
+        BadScene{"wave_spread_beyond_90", "<mesh procedural=\"wave\" spread=\"120\"/>", 3,
+                 "attribute 'spread' of <mesh>"},
+        BadScene{"wavelength_too_short_for_the_grid",
+                 "<mesh procedural=\"wave\" size=\"2\" cells=\"20\" wavelength=\"0.3\"/>", 3,
+                 "attribute 'wavelength' of <mesh>: must be at least 5 cells (0.5 world units at size 2 "
+                 "and 20 cells), got 0.3"},
         BadScene{"zero_scale", "<mesh file=\"m.off\">\n<scale v=\"1,0,1\"/></mesh>", 4,
                  "attribute 'v' of <scale>"},
         BadScene{"mirror", "<mesh file=\"m.off\">\n<scale v=\"-1,1,1\"/></mesh>", 3,
@@ -276,6 +302,38 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"text_in_element", "<lines>\nthick</lines>", 3, "unexpected text 'thick'"},
         BadScene{"malformed_xml", "<camera fov=\"30\">", 4, "malformed XML: Start-end tags mismatch"}),
     [](const auto& info) { return std::string(info.param.name); });
+
+// <mesh procedural="wave">: no file, its attributes read into SceneMesh::wave (the rest keep
+// their defaults), transforms and styles as for any mesh.
+TEST(load_scene, a_procedural_wave_mesh) {
+  const std::string path = write_scene(R"(<inkline>
+  <mesh procedural="wave" size="3" cells="40" amplitude="0.05" wavelength="0.7" direction="60"
+        waves="5" spread="20" period="2" seed="7" style="ink">
+    <translate v="0,0,0.5"/>
+  </mesh>
+  <mesh procedural="wave"/>
+</inkline>
+)");
+  const Scene s = load_scene(path);
+  ASSERT_EQ(s.meshes.size(), 2u);
+  const SceneMesh& m = s.meshes[0];
+  EXPECT_EQ(m.procedural, "wave");
+  EXPECT_EQ(m.file, "");
+  EXPECT_EQ(m.wave.size, 3.0);
+  EXPECT_EQ(m.wave.cells, 40);
+  EXPECT_EQ(m.wave.amplitude, 0.05);
+  EXPECT_EQ(m.wave.wavelength, 0.7);
+  EXPECT_EQ(m.wave.direction_deg, 60.0);
+  EXPECT_EQ(m.wave.waves, 5);
+  EXPECT_EQ(m.wave.spread_deg, 20.0);
+  EXPECT_EQ(m.wave.period_s, 2.0);
+  EXPECT_EQ(m.wave.seed, 7);
+  EXPECT_EQ(m.style.all, "ink");
+  EXPECT_NEAR(m.transform[3][2], 0.5, 1e-12);
+  const WaveOptions defaults;
+  EXPECT_EQ(s.meshes[1].wave.cells, defaults.cells);
+  EXPECT_EQ(s.meshes[1].wave.amplitude, defaults.amplitude);
+}
 
 TEST(load_scene, structural_errors) {
   const std::string no_mesh = write_scene("<inkline>\n<camera/>\n</inkline>\n");

@@ -70,6 +70,7 @@ void check_table(const std::vector<Setting<T>>& table) {
 TEST(settings, tables_are_unique_and_read_their_own_values) {
   check_table(scene_settings());
   check_table(mesh_settings());
+  check_table(wave_settings());
   check_table(style_choice_settings());
   check_table(style_settings());
   std::set<std::string> flags;
@@ -112,6 +113,11 @@ TEST(settings, element_rows_make_markdown_tables) {
   ASSERT_NE(fov, camera.end());
   EXPECT_EQ(fov->type, "number in [0.001, 180)");
   EXPECT_EQ(fov->default_text, "`35`");
-  EXPECT_EQ(element_rows("mesh").front().default_text, "*required*");
+  EXPECT_EQ(element_rows("mesh").front().attribute, "`file`");  // or procedural: neither is required
+  EXPECT_EQ(element_rows("mesh").front().default_text, "—");
+  const std::vector<SettingRow> wave = element_rows("wave");  // <mesh procedural="wave">'s own
+  ASSERT_FALSE(wave.empty());
+  EXPECT_EQ(wave.front().attribute, "`size`");
+  EXPECT_EQ(wave.front().meaning.substr(wave.front().meaning.size() - 13), "[world units]");
   EXPECT_THROW(element_rows("no-such-element"), InternalError);
 }

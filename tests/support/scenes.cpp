@@ -1,6 +1,7 @@
 #include "support/scenes.h"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -9,6 +10,7 @@
 #include "pipeline/prepare_scene.h"
 #include "scene/build_geometry.h"
 #include "scene/load_mesh.h"
+#include "scene/procedural_mesh.h"
 
 namespace fs = std::filesystem;
 
@@ -53,6 +55,26 @@ std::unique_ptr<MeshGeometry> sample_geometry(const std::string& name) {
 
 Camera foundation_camera(const MeshGeometry& g, int size) {
   return look_at(g, {2.5, -2.5, 1.8}, glm::dvec3(0.0), size, size, 35.0);
+}
+
+std::string frame_file(const std::string& dir, const std::string& prefix, int k) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%04d", k);
+  return dir + "/" + prefix + buf + ".svg";
+}
+
+std::string write_sphere_off(const std::string& dir) {
+  const std::string path = dir + "/sphere.off";
+  const Mesh m = make_uv_sphere(0.5, 96, 48);
+  std::ofstream f(path);
+  f << "OFF\n" << m.n_vertices() << ' ' << m.n_faces() << " 0\n";
+  for (auto v : m.vertices()) f << m.point(v)[0] << ' ' << m.point(v)[1] << ' ' << m.point(v)[2] << '\n';
+  for (auto fh : m.faces()) {
+    f << "3";
+    for (auto v : m.fv_range(fh)) f << ' ' << v.idx();
+    f << '\n';
+  }
+  return path;
 }
 
 std::string slurp(const std::string& path) {

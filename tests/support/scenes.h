@@ -41,6 +41,12 @@ std::string slurp(const std::string& path);
 /// A fresh, empty folder under the test temp dir.
 std::string fresh_dir(const std::string& name);
 
+/// dir/prefix####.svg for frame k (the files of `-o prefix####.svg`).
+std::string frame_file(const std::string& dir, const std::string& prefix, int k);
+
+/// A UV sphere of radius 0.5 (96 × 48) written as dir/sphere.off; returns its path.
+std::string write_sphere_off(const std::string& dir);
+
 /// Points every `step` px along the segment a -> b (both ends included).
 std::vector<glm::dvec2> sample_segment(glm::dvec2 a, glm::dvec2 b, double step);
 
