@@ -52,7 +52,6 @@ class Placer {
   }
 
   double difference(size_t i) const { return diff_[i]; }
-  bool suppressed(size_t i) const { return suppressed_.size() && suppressed_[i]; }
   // Whether pixel i is within the nearness a carried stroke is held to (the inner share of
   // the distance: hysteresis, so that strokes placed at the edge of a neighbour's reach the
   // frame before survive a small move towards it).
@@ -206,7 +205,7 @@ class Placer {
     key_[i] = -1;
   }
 
-  HatchPlacement finish(std::vector<HatchStroke> strokes, size_t rejected, size_t kept) {
+  HatchPlacement finish(std::vector<HatchStroke> strokes, size_t rejected, const CarryCounts& carry) {
     HatchPlacement out;
     double sum = 0.0;
     size_t count = 0;
@@ -218,7 +217,7 @@ class Placer {
     out.render.resize(white_.size());
     for (size_t i = 0; i < white_.size(); ++i) out.render[i] = uint8_t(std::lround(255.0f * white_[i]));
     out.rejected = rejected;
-    out.previous_kept = kept;
+    out.carry = carry;
     return out;
   }
 
@@ -360,9 +359,7 @@ HatchPlacement place_strokes(const ToneImage& tone, const DirectionImage& direct
     placer.accept(s);
     strokes.push_back(std::move(s));
   }
-  HatchPlacement out = placer.finish(std::move(strokes), rejected, carry.kept);
-  out.carry = carry;
-  return out;
+  return placer.finish(std::move(strokes), rejected, carry);
 }
 
 }  // namespace inkline

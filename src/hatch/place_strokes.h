@@ -57,8 +57,7 @@ struct HatchPlacement {
   double tone_error = 0.0;         // placement's own model: mean |difference| over object pixels [0–255]
                                    // (the figure of merit is compare_tone, hatch/tone_error.h)
   size_t rejected = 0;             // centre points tried and dropped (too short)
-  size_t previous_kept = 0;        // strokes of `previous` placed again
-  CarryCounts carry;               // what became of the strokes of `previous`
+  CarryCounts carry;               // what became of the strokes of `previous` (kept: placed again, first)
 };
 
 /// The ink placement credits one stroke with per px of its length: the integral across the

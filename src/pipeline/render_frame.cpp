@@ -181,7 +181,6 @@ FrameResult render_frame(const MeshGeometry& g, const Camera& cam, const FrameOp
     st.add_count("tone_error", h.tone_error);
     if (coherent) add_hatch_counts(st, h);
     out.frame.add_layer(std::move(h.layer));
-    out.hatch_strokes = h.strokes;
     if (coherent) out.state.hatch = std::move(h.strokes);
   }
 

@@ -10,7 +10,6 @@
 #include "core/mesh_geometry.h"
 #include "core/path.h"
 #include "core/segment.h"
-#include "hatch/place_strokes.h"
 #include "options/frame_options.h"
 #include "pipeline/frame_state.h"
 #include "pipeline/stats.h"
@@ -23,7 +22,6 @@ struct FrameResult {
   std::vector<Segment> segments;
   std::vector<Path> paths;  // the linked segments: one stroke of the "lines" layer each
   FrameStats stats;  // ms.detect, ms.id_image, ms.visibility, counts …
-  std::vector<HatchStroke> hatch_strokes;  // the hatching strokes list
   FrameState state;  // what this frame hands to the next
 };
 

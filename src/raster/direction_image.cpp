@@ -1,6 +1,5 @@
 #include "raster/direction_image.h"
 
-#include <bit>
 #include <cmath>
 #include <memory>
 
@@ -63,24 +62,6 @@ void main() {
 }
 )";
 
-// The face pass: ID = 1 + the triangle's index (ShadedMesh draws the faces in order), as
-// RGBA bytes read back as a little-endian 32-bit word.
-const char* kFaceVs = R"(#version 330 core
-layout(location = 0) in vec3 position;
-uniform mat4 mvp;
-void main() { gl_Position = mvp * vec4(position, 1.0); }
-)";
-const char* kFaceFs = R"(#version 330 core
-out vec4 color;
-void main() {
-  uint id = 1u + uint(gl_PrimitiveID);
-  color = vec4(uvec4(id & 255u, (id >> 8) & 255u, (id >> 16) & 255u, id >> 24)) / 255.0;
-}
-)";
-
-static_assert(std::endian::native == std::endian::little,
-              "face IDs are read back as little-endian words");
-
 }  // namespace
 
 glm::dvec2 DirectionImage::vector_at(int x, int y) const {
@@ -142,10 +123,11 @@ DirectionImage DirectionRenderer::render(const Camera& cam, bool with_faces) {
     if (rgba[i].a != 0 && rgba[i].b != 0)
       img.angle_deg[i] = float((rgba[i].r + 256.0 * rgba[i].g) / 65535.0 * 180.0 - 90.0);
   if (with_faces) {
-    if (!m.faces) m.faces = std::make_unique<gl::Program>(kFaceVs, kFaceFs);
+    if (!m.faces) m.faces = std::make_unique<gl::Program>(gl::kIdVertexShader, gl::kIdFragmentShader);
     gl::Framebuffer::clear(glm::vec4(0.0f));
     m.faces->use();
     glUniformMatrix4fv(m.faces->uniform("mvp"), 1, GL_FALSE, glm::value_ptr(mvp));
+    glUniform1ui(m.faces->uniform("base"), 1u);  // face f → f + 1 (ShadedMesh draws them in order)
     m.mesh.draw();
     img.face_ids = gl::read_words_top_down(cam.width, cam.height);
     gl::check("drawing the face image");

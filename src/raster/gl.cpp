@@ -1,11 +1,30 @@
 #include "raster/gl.h"
 
 #include <algorithm>
+#include <bit>
 
 #include "core/errors.h"
 #include "raster/gl_context.h"
 
 namespace inkline::gl {
+
+const char* const kIdVertexShader = R"(#version 330 core
+layout(location = 0) in vec3 position;
+uniform mat4 mvp;
+void main() { gl_Position = mvp * vec4(position, 1.0); }
+)";
+const char* const kIdFragmentShader = R"(#version 330 core
+uniform uint base;
+out vec4 color;
+void main() {
+  uint id = base + uint(gl_PrimitiveID);
+  color = vec4(uvec4(id & 255u, (id >> 8) & 255u, (id >> 16) & 255u, id >> 24)) / 255.0;
+}
+)";
+
+static_assert(std::endian::native == std::endian::little,
+              "ID bytes are read back as little-endian words");
+
 namespace {
 
 GLuint compile(GLenum type, const char* src) {

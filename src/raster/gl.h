@@ -89,4 +89,11 @@ class DepthTexture {
 std::vector<glm::u8vec4> read_rgba_top_down(int width, int height);
 std::vector<uint32_t> read_words_top_down(int width, int height);
 
+/// The ID program's sources: attribute 0 = position, uniforms mvp and base; each fragment
+/// gets ID = base + the index of its primitive in the draw call, written as RGBA bytes so that
+/// the word read_words_top_down reads back is the ID itself. The ID reference image and the
+/// direction image's face IDs draw with it.
+extern const char* const kIdVertexShader;
+extern const char* const kIdFragmentShader;
+
 }  // namespace inkline::gl

@@ -1,7 +1,6 @@
 #include "raster/gl_id_rasterizer.h"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <limits>
 
@@ -15,25 +14,6 @@
 
 namespace inkline {
 namespace {
-
-// ID = base + index of the primitive in the draw call, written as RGBA bytes so that the
-// little-endian 32-bit word read back is the ID itself.
-const char* kVertexShader = R"(#version 330 core
-layout(location = 0) in vec3 position;
-uniform mat4 mvp;
-void main() { gl_Position = mvp * vec4(position, 1.0); }
-)";
-const char* kFragmentShader = R"(#version 330 core
-uniform uint base;
-out vec4 color;
-void main() {
-  uint id = base + uint(gl_PrimitiveID);
-  color = vec4(uvec4(id & 255u, (id >> 8) & 255u, (id >> 16) & 255u, id >> 24)) / 255.0;
-}
-)";
-
-static_assert(std::endian::native == std::endian::little,
-              "ID bytes are read back as little-endian words");
 
 // Positions as uploaded: relative to origin (float precision at large offsets).
 std::vector<float> positions_relative_to(const MeshGeometry& g, glm::dvec3 origin) {
@@ -62,7 +42,7 @@ GlIdRasterizer::GlIdRasterizer(const MeshGeometry& g, int tile_side_px) : impl_(
   shared_gl_context().make_current();
   Impl& m = *impl_;
   m.tile_side = std::max(1, tile_side_px);
-  m.program = std::make_unique<gl::Program>(kVertexShader, kFragmentShader);
+  m.program = std::make_unique<gl::Program>(gl::kIdVertexShader, gl::kIdFragmentShader);
   m.mvp_loc = m.program->uniform("mvp");
   m.base_loc = m.program->uniform("base");
   m.origin = (g.bbox_min + g.bbox_max) * 0.5;

@@ -63,7 +63,7 @@ TEST(hatch_frame, sphere_strokes_do_not_cross_the_outline) {
   EXPECT_EQ(r.frame.layers[0].name, "hatching");
   EXPECT_EQ(r.frame.layers[1].kind, LayerKind::Lines);
   EXPECT_EQ(r.frame.layers[1].name, "lines");
-  EXPECT_EQ(r.stats.get_count("hatch_strokes"), double(r.hatch_strokes.size()));
+  EXPECT_EQ(r.stats.get_count("hatch_strokes"), double(layer(r.frame, LayerKind::Hatching).strokes.size()));
   EXPECT_GE(r.stats.get_count("tone_error"), 0.0);
   EXPECT_GE(r.stats.get_ms("hatch"), 0.0);
   for (const Stroke& s : layer(r.frame, LayerKind::Hatching).strokes) {

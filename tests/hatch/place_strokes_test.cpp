@@ -169,7 +169,7 @@ TEST(place_strokes, previous_strokes_are_placed_again_first) {
   HatchOptions still;
   still.carry_growth_px = 0.0;
   const HatchPlacement again = place_strokes(im.tone, im.dir, im.lines, still, &first.strokes);
-  EXPECT_EQ(again.previous_kept, first.strokes.size());
+  EXPECT_EQ(again.carry.kept, first.strokes.size());
   for (size_t i = 0; i < first.strokes.size(); ++i) {
     EXPECT_EQ(again.strokes[i].path, first.strokes[i].path);
     EXPECT_EQ(again.strokes[i].seed, first.strokes[i].seed);
@@ -178,7 +178,7 @@ TEST(place_strokes, previous_strokes_are_placed_again_first) {
   // it) may reach carry_growth_px further each way, no more.
   const HatchOptions grow;
   const HatchPlacement grown = place_strokes(im.tone, im.dir, im.lines, grow, &first.strokes);
-  EXPECT_EQ(grown.previous_kept, first.strokes.size());
+  EXPECT_EQ(grown.carry.kept, first.strokes.size());
   for (size_t i = 0; i < first.strokes.size(); ++i) {
     EXPECT_GE(grown.strokes[i].length, first.strokes[i].length);
     EXPECT_LE(grown.strokes[i].length, first.strokes[i].length + 2 * grow.carry_growth_px + 1e-9);

@@ -71,7 +71,9 @@ TEST(cover_particles, every_feature_pixel_belongs_to_one_particle_of_its_edge) {
     EXPECT_EQ(p.period, 16.0);
     EXPECT_FALSE(p.has_phase);
     // Its span lies along its direction.
-    if (p.length() > 1e-9) EXPECT_GT(glm::dot(p.b - p.a, p.dir), 0.0);
+    if (p.length() > 1e-9) {
+      EXPECT_GT(glm::dot(p.b - p.a, p.dir), 0.0);
+    }
   }
   EXPECT_EQ(counted, feature_pixels);
 }
@@ -118,8 +120,12 @@ TEST(link_particles, the_sphere_outline_becomes_few_long_strokes) {
     for (size_t k = 0; k < s.particles.size(); ++k) {
       ++in_stroke[s.particles[k]];
       const Particle& p = ps[s.particles[k]];
-      if (k + 1 < s.particles.size()) EXPECT_EQ(p.next, int32_t(s.particles[k + 1]));
-      if (k > 0) EXPECT_EQ(p.prev, int32_t(s.particles[k - 1]));
+      if (k + 1 < s.particles.size()) {
+        EXPECT_EQ(p.next, int32_t(s.particles[k + 1]));
+      }
+      if (k > 0) {
+        EXPECT_EQ(p.prev, int32_t(s.particles[k - 1]));
+      }
     }
     const Path path = stroke_path(s, ps);
     EXPECT_EQ(path.points.size(), s.particles.size() + (path.closed ? 0 : 1));
@@ -209,5 +215,7 @@ TEST(propagate_phase, a_turned_sphere_passes_phases_to_the_new_silhouette_edges)
   EXPECT_GT(got.found, got.searches / 2);
   EXPECT_GT(got.propagated, 0u);
   for (const Particle& p : now.particles)
-    if (p.source == Particle::Source::Propagated) EXPECT_TRUE(p.has_phase);
+    if (p.source == Particle::Source::Propagated) {
+      EXPECT_TRUE(p.has_phase);
+    }
 }

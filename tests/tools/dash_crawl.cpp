@@ -2,7 +2,6 @@
 // "Coherence"). For each pair of consecutive frames, the share of the later frame's dash
 // centres farther than P/8 from every dash centre of the frame before.
 //   dash-crawl PERIOD_PX FRAME1.svg FRAME2.svg ...
-#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -10,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "pair_summary.h"
 #include "support/dash_crawl.h"
 
 int main(int argc, char** argv) {
@@ -29,12 +29,7 @@ int main(int argc, char** argv) {
       shares.push_back(s);
       before = next;
     }
-    std::vector<double> sorted = shares;
-    std::sort(sorted.begin(), sorted.end());
-    double mean = 0.0;
-    for (double s : shares) mean += s / double(shares.size());
-    std::printf("pairs %zu\tmean %.4f\tmedian %.4f\tmax %.4f\n", shares.size(), mean,
-                sorted[sorted.size() / 2], sorted.back());
+    inkline::test::print_pair_summary(shares);
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "dash-crawl: %s\n", e.what());

@@ -3,11 +3,11 @@
 // of the later frame's hatch strokes whose two end points lie within 1.5 px of the end points
 // of a hatch stroke of the frame before.
 //   hatch-carry FRAME1.svg FRAME2.svg ...
-#include <algorithm>
 #include <cstdio>
 #include <exception>
 #include <vector>
 
+#include "pair_summary.h"
 #include "support/hatch_carry.h"
 
 int main(int argc, char** argv) {
@@ -26,12 +26,7 @@ int main(int argc, char** argv) {
       shares.push_back(s);
       before = next;
     }
-    std::vector<double> sorted = shares;
-    std::sort(sorted.begin(), sorted.end());
-    double mean = 0.0;
-    for (double s : shares) mean += s / double(shares.size());
-    std::printf("pairs %zu\tmean %.4f\tmedian %.4f\tmin %.4f\n", shares.size(), mean,
-                sorted[sorted.size() / 2], sorted.front());
+    inkline::test::print_pair_summary(shares);
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "hatch-carry: %s\n", e.what());
