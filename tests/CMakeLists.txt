@@ -21,6 +21,12 @@ foreach(tool dash_crawl hatch_carry)
   target_link_libraries(${name} PRIVATE inkline_export pugixml::pugixml)
   add_dependencies(inkline_tests ${name})
 endforeach()
+# exact-reference: an SVG of a bare mesh against an independent exact reference of its lines.
+add_executable(exact-reference tools/exact_reference.cpp support/reference_visibility.cpp
+  support/svg_paths.cpp)
+target_include_directories(exact-reference PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(exact-reference PRIVATE inkline_core inkline_export pugixml::pugixml)
+add_dependencies(inkline_tests exact-reference)
 
 gtest_discover_tests(inkline_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 

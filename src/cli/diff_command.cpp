@@ -26,7 +26,7 @@ std::string diff_help() {
     return o.str();
   };
   auto pow2 = [](double v) { return "2^" + std::to_string(std::ilogb(v)); };
-  return "Usage: inkline diff A.svg B.svg [--tol PX] [--min R] [--json]\n\n"
+  return "Usage: inkline diff A.svg B.svg [--tol PX] [--min R] [--scale-b F] [--json]\n\n"
          "Compares two vector drawings (paths, polylines, polygons, lines, rects, <use>, group\n"
          "transforms; curves flattened to " + g(SvgReadOptions{}.flatten_tol_px) +
          " px). Prints precision (share of A's length within PX\n"
@@ -41,6 +41,9 @@ std::string diff_help() {
          "             A PX below the floor is raised to it, with a note (JSON: tol_used_px).\n"
          "  --min R    pass when precision and recall are both at least R (default " +
          g(DiffOptions{}.min_score) + ")\n"
+         "  --scale-b F  B's coordinates are multiplied by F (> 0) before comparing: a drawing\n"
+         "             made at another size (--scale-b 0.125: a 4096 px render against a\n"
+         "             512 px one); PX stays in A's px\n"
          "  --json     print the figures as one JSON object\n"
          "Refused as bad input (exit 2): control characters (&#0; too), arcs, non-finite numbers,\n"
          "nesting deeper than " + n(limits::kMaxSvgNestingDepth) + " levels, <use> chains longer than " +
@@ -62,6 +65,7 @@ int diff_command(int argc, char** argv) {
   std::vector<std::string> files;
   DiffOptions opt;
   bool json = false;
+  double scale_b = 1.0;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&]() -> std::string {
@@ -77,6 +81,9 @@ int diff_command(int argc, char** argv) {
     } else if (a == "--min") {
       opt.min_score = parse_number(a, value());
       if (opt.min_score < 0 || opt.min_score > 1) throw InputError("option '--min': must be between 0 and 1");
+    } else if (a == "--scale-b") {
+      scale_b = parse_number(a, value());
+      if (!(scale_b > 0) || !std::isfinite(scale_b)) throw InputError("option '--scale-b': must be greater than 0");
     } else if (a == "--json") {
       json = true;
     } else if (!a.empty() && a[0] == '-') {
@@ -87,7 +94,10 @@ int diff_command(int argc, char** argv) {
   }
   if (files.size() != 2) throw InputError("inkline diff: expected two SVG files (see inkline diff --help)");
   const SvgGeometry a = read_svg_geometry(files[0]);
-  const SvgGeometry b = read_svg_geometry(files[1]);
+  SvgGeometry b = read_svg_geometry(files[1]);
+  if (scale_b != 1.0)
+    for (auto& line : b.polylines)
+      for (glm::dvec2& p : line) p *= scale_b;
   DiffResult r;
   try {
     r = diff_geometry(a, b, opt);

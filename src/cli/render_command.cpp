@@ -9,8 +9,10 @@
 #include "cli/progress.h"
 #include "core/errors.h"
 #include "core/temp_file.h"
+#include "core/tolerances.h"
 #include "export/sequence_file.h"
 #include "export/write_frame.h"
+#include "pipeline/choose_setting.h"
 #include "pipeline/prepare_scene.h"
 #include "pipeline/render_frame.h"
 #include "pipeline/sequence.h"
@@ -75,8 +77,11 @@ FrameStats frame_stats(const FrameResult& r, const PreparedScene& prepared, doub
   return s;
 }
 
+// Counts for the first frame's stats (the --accuracy choice), appended after its own.
+using ExtraCounts = std::vector<std::pair<std::string, double>>;
+
 int render_still(const RenderArgs& args, const Scene& scene, const PreparedScene& prepared,
-                 const FrameOptions& opt, const Timer& total) {
+                 const FrameOptions& opt, const Timer& total, const ExtraCounts& extra) {
   // OpenGL context, mesh uploads, shader compilation: once per scene, not per frame, and
   // only for what the scene draws with.
   Timer gl_setup;
@@ -101,6 +106,7 @@ int render_still(const RenderArgs& args, const Scene& scene, const PreparedScene
   stats.add_ms("export", export_ms);
   stats.add_ms("total", total.ms());
   stats.counts = result.stats.counts;
+  stats.counts.insert(stats.counts.end(), extra.begin(), extra.end());
   add_faces_dropped(stats, prepared);
   if (!args.stats_path.empty()) files.add(args.stats_path, stats_json({stats}));
   const std::vector<std::string> written = files.commit();
@@ -110,7 +116,7 @@ int render_still(const RenderArgs& args, const Scene& scene, const PreparedScene
 }
 
 int render_sequence(const RenderArgs& args, const Scene& scene, const PreparedScene& prepared,
-                    const FrameOptions& opt, const Timer& total) {
+                    const FrameOptions& opt, const Timer& total, const ExtraCounts& extra) {
   const SequencePlan plan = plan_sequence(scene);
   const int count = plan.frames.count();
   const Routes routes = route(scene, count);
@@ -176,6 +182,7 @@ int render_sequence(const RenderArgs& args, const Scene& scene, const PreparedSc
     seq.writing_ms += export_ms;
     ++seq.frames;
     stats.push_back(frame_stats(r, prepared, export_ms, frame_timer.ms()));
+    if (stats.size() == 1) stats[0].counts.insert(stats[0].counts.end(), extra.begin(), extra.end());
     progress.frame_done();
   }
   // The files of the whole sequence and the stats appear together or not at all.
@@ -248,6 +255,39 @@ void check_image_sizes(const Scene& scene, const FrameOptions& opt) {
                                        ", more than the OpenGL limit of " + std::to_string(limit) + " px a side");
 }
 
+// --accuracy: the visibility setting for the scene, chosen on its first frame as loaded (a
+// sequence keeps it for every frame), said on stderr and in the first frame's stats.
+void choose_visibility(const RenderArgs& args, const Scene& scene, const PreparedScene& prepared,
+                       FrameOptions& opt, ExtraCounts& counts) {
+  Timer t;
+  const double px = scene.accuracy_px;
+  RendererNeeds needs;
+  needs.id_image = px >= tol::kAccuracyExactBelowPx;
+  SceneRenderers probe_renderers(prepared.geometry, needs);
+  const int max_side = needs.id_image ? shared_gl_context().max_size() : 0;
+  const SettingChoice c = choose_setting(prepared.geometry, prepared.camera, opt, px, probe_renderers, max_side);
+  opt.visibility_mode = c.mode;
+  if (c.mode == VisibilityMode::IdImage) opt.id_scale = c.id_scale;
+  if (!args.quiet) std::cerr << "inkline: --accuracy " << format_number(px) << ": " << c.reason << '\n';
+  counts.emplace_back("accuracy.requested_px", px);
+  counts.emplace_back("accuracy.exact", c.mode == VisibilityMode::Exact ? 1.0 : 0.0);
+  counts.emplace_back("accuracy.id_scale", c.mode == VisibilityMode::Exact ? 0.0 : c.id_scale);
+  counts.emplace_back("accuracy.sample_tiles", double(c.sample_tiles));
+  counts.emplace_back("accuracy.sample_features", double(c.sample_features));
+  counts.emplace_back("accuracy.features", double(c.features));
+  counts.emplace_back("accuracy.sample_length_px", c.sample_length_px);
+  for (size_t i = 0; i < c.probes.size(); ++i) {
+    const SettingProbe& p = c.probes[i];
+    const std::string key = "accuracy.candidates." + std::to_string(i + 1) + ".";
+    counts.emplace_back(key + "id_scale", p.id_scale);
+    counts.emplace_back(key + "cost_model_ms", p.cost_estimate_ms);
+    if (!p.probed) continue;
+    counts.emplace_back(key + "precision", p.precision);
+    counts.emplace_back(key + "recall", p.recall);
+  }
+  counts.emplace_back("accuracy.choice_ms", t.ms());
+}
+
 }  // namespace
 
 Scene make_scene(const RenderArgs& args) {
@@ -269,11 +309,16 @@ int render_command(const RenderArgs& args) {
   const Scene scene = make_scene(args);
   check_scene_outputs(scene, args);
   remove_stale_temporaries(targets_of(scene, args));
-  const FrameOptions opt = frame_options(scene);
+  FrameOptions opt = frame_options(scene);
+  if (scene.accuracy_px > 0.0 && opt.link.mode == LinkMode::Particles)
+    throw InputError(scene.source, "'--accuracy' chooses the visibility, and '--linking particles' needs "
+                                   "'--visibility id': give one of them");
   check_image_sizes(scene, opt);
   const PreparedScene prepared = prepare_scene(scene);
-  if (is_sequence(scene)) return render_sequence(args, scene, prepared, opt, total);
-  return render_still(args, scene, prepared, opt, total);
+  ExtraCounts extra;
+  if (scene.accuracy_px > 0.0) choose_visibility(args, scene, prepared, opt, extra);
+  if (is_sequence(scene)) return render_sequence(args, scene, prepared, opt, total, extra);
+  return render_still(args, scene, prepared, opt, total, extra);
 }
 
 }  // namespace inkline

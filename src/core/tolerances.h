@@ -56,6 +56,19 @@ constexpr double kLinkVertexSlackPx = 1.5;  // [ID-image px]
 /// camera): 0 left triceratops at 4.6x fewer paths than segments, 0.5 px 5.07x, 1 px 5.26x
 /// but two torus arcs then run side by side for 1.7 px.
 constexpr double kLinkOverlapPx = 0.5;  // [output px]
+/// ... and by at most this in the ID image, so that at id-scale 2 and up the midpoint moves
+/// no line farther than the image's own noise. Measured (bench-accuracy, drawn paths against
+/// the exact mode's at 0.25 px, with kCorrectionReachIdPx): triceratops 512² ×4 F1 0.967 ->
+/// 0.989, armadillo 0.982 -> 0.990, for 6 and 23 more paths (docs/accuracy.md, "Drawn paths").
+constexpr double kLinkOverlapIdPx = 0.5;  // [ID-image px]
+
+/// Overlap correction and parasite absorption reach at most this far (LinkOptions::absorb_px
+/// is capped by it): a line is moved or dropped only for a neighbour within one pixel of the
+/// image it was found in. At id-scale 1 and below absorb_px (1 px) is the smaller; above,
+/// this keeps the corrections from merging or dropping lines that are both within a pixel of
+/// the truth. Measured (drawn paths against the exact mode's at 0.5 px): triceratops 512² ×2
+/// F1 0.980 -> 0.993, armadillo ×4 0.984 -> 0.997, for 18 and 82 more paths.
+constexpr double kCorrectionReachIdPx = 1.0;  // [ID-image px]
 
 /// Linking: the straight piece joining two linked ends is held to θmax (like the segments'
 /// angle) only when longer than this; a shorter one shows no turn at the pen widths drawn.
@@ -65,6 +78,37 @@ constexpr double kLinkBridgeFreePx = 1.0;  // [output px]
 /// Sine of the angle between a camera's up and view directions below which they count as
 /// parallel: glm::lookAt would build a degenerate basis.
 constexpr double kMinUpViewSine = 1e-6;  // [1]
+
+// ---------------------------------------------------------------------------------------
+// Accuracy on request (--accuracy PX, src/pipeline/choose_setting.cpp).
+
+/// Below this only the exact mode is asked for: no ID image is fine enough to be trusted there.
+constexpr double kAccuracyExactBelowPx = 0.1;  // [output px]
+/// The comparison looks at square tiles of this side, one in kAccuracyTileStride of a lattice
+/// whose rows shift by kAccuracyTileShift (every tile then has a sampled one within two steps).
+constexpr double kAccuracyTilePx = 32.0;  // [output px]
+constexpr int kAccuracyTileStride = 5;    // [1]
+constexpr int kAccuracyTileShift = 2;     // [1]
+/// The exact lines are found for the feature edges reaching the tiles grown by this: drawn
+/// lines are matched against every exact line within this of a tile.
+constexpr double kAccuracyTileMarginPx = 4.0;  // [output px]
+/// Lines inside the tiles are sampled this far apart for the shares within PX.
+constexpr double kAccuracySampleStepPx = 0.05;  // [output px]
+/// A setting is taken when at least this share of its drawn length inside the tiles is within
+/// PX of exact, and of the exact length of it: a margin over the 0.99 the tests ask of the whole
+/// drawing, for what the tiles do not see.
+constexpr double kAccuracySampleShare = 0.995;  // [1]
+/// The frame cost model the choice is made with (deterministic: counts, never timings),
+/// fitted to bench-accuracy's frame times on the 2-core machine (2026-12-17, triceratops,
+/// fandisk, armadillo, elephant at 512² and 2048²; within about 20 % of each): the ID mode's
+/// frame (ID image, visible segments, linking) per ID-image pixel and per face plus a fixed
+/// part; the exact mode's per (edge, face) candidate test (exact.candidate_tests in --stats)
+/// and per face. What both modes share (detection, styling, export) is left out.
+constexpr double kCostIdMs = 2.0;             // [ms]
+constexpr double kCostIdNsPerPixel = 7.0;     // [ns]
+constexpr double kCostIdNsPerFace = 400.0;    // [ns]
+constexpr double kCostExactNsPerTest = 600.0;  // [ns]
+constexpr double kCostExactNsPerFace = 150.0;  // [ns]
 
 // ---------------------------------------------------------------------------------------
 // Clipping and exact visibility.

@@ -34,6 +34,8 @@ class Linker {
     for (size_t i = 0; i < segs.size(); ++i) by_edge_.emplace_back(segs[i].edge, int32_t(i));
     std::sort(by_edge_.begin(), by_edge_.end());
     vertex_slack_px_ = img_ ? tol::kLinkVertexSlackPx / std::min(img_->scale_x, img_->scale_y) : 0.0;
+    overlap_limit_px_ = img_ ? std::min(tol::kLinkOverlapPx, tol::kLinkOverlapIdPx / std::min(img_->scale_x, img_->scale_y))
+                             : tol::kLinkOverlapPx;
     if (!img_) build_end_grid();
   }
 
@@ -217,10 +219,15 @@ class Linker {
   // Figure 5's "θ <= angle of the current neighbour", with the tie the paper leaves open
   // broken by the gap: among equally aligned candidates the nearer one wins, so a chain of
   // collinear pieces (one edge's visible runs) links piece to piece instead of skipping a
-  // short piece lying in the gap, which would be left as a path of its own. A candidate
-  // neither better aligned nor nearer than the current neighbour does not replace it.
-  static bool beats(double theta, double gap, const Link& cur) {
-    return theta < cur.theta_deg || (theta == cur.theta_deg && gap < cur.gap_px);
+  // short piece lying in the gap, which would be left as a path of its own. Angles less than
+  // opt.merge_angle_deg apart (§5.2's "nearly parallel") count as equal: a piece of another
+  // edge lying in the gap between two runs of one edge (θ = 0) is aligned with them to within
+  // the pixel grid, and skipping it drew it twice. A candidate neither better aligned nor
+  // nearer than the current neighbour does not replace it.
+  bool beats(double theta, double gap, const Link& cur) const {
+    if (std::fabs(theta - cur.theta_deg) < opt_.merge_angle_deg)
+      return gap < cur.gap_px || (gap == cur.gap_px && theta < cur.theta_deg);
+    return theta < cur.theta_deg;
   }
 
   // How far the ends p (of S, left in direction u) and q (of N, entered in direction v)
@@ -253,11 +260,11 @@ class Linker {
     if (theta >= opt_.max_angle_deg) return;
     const glm::dvec2 p = end(s, e), q = end(n, f);
     // Departure (docs/pipeline.md, "Linking"): ends overlapping by at most
-    // tol::kLinkOverlapPx along the other segment are linked through their midpoint, which
+    // tol::kLinkOverlapPx (and tol::kLinkOverlapIdPx) along the other segment are linked through their midpoint, which
     // replaces both (Figure 4a's merge, for pairs that are not nearly parallel); a larger
     // overlap is rejected, as Figure 5 rejects any.
     const double overlap = overlap_px(p, S, u, q, N, v);
-    if (overlap > tol::kLinkOverlapPx) return;
+    if (overlap > overlap_limit_px_) return;
     const bool at_midpoint = overlap > 0.0;
     const Meeting m = at_midpoint ? Meeting{glm::length(q - p), {}, {}} : meeting(s, e, n, f);
     const double gap = m.gap;
@@ -301,7 +308,8 @@ class Linker {
   std::vector<int32_t> divorced_;
   std::vector<uint32_t> edges_;  // scratch: candidate edges of one end
   double cell_ = 1.0;            // end grid cell side [output px] (no ID image)
-  double vertex_slack_px_ = 0.0;  // tol::kLinkVertexSlackPx in output px (0: no ID image)
+  double vertex_slack_px_ = 0.0;
+  double overlap_limit_px_ = 0.0;  // tol::kLinkOverlapPx, at most tol::kLinkOverlapIdPx [output px]  // tol::kLinkVertexSlackPx in output px (0: no ID image)
   std::vector<std::pair<uint64_t, int32_t>> grid_;  // (cell key, segment), sorted
   std::vector<int32_t> cands_;   // scratch: candidate segments of one end (no ID image)
 };

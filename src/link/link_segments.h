@@ -27,8 +27,9 @@ namespace inkline {
 /// Segments whose link was replaced ("divorced") get up to opt.second_chance_rounds more
 /// tries once every end was tried. Chains that close on themselves come out as closed
 /// paths. Segments of different scene meshes (g.edge_mesh) are never linked.
-/// Without an ID image (img == nullptr, e.g. exact visibility), the candidates of an end are
-/// the segments with an end within opt.max_gap_px of it. Deterministic: segments are tried
+/// Without an ID image (img == nullptr: segments given directly, as in the unit tests; the
+/// exact mode's segments are chained by chain_segments instead, see make_paths), the
+/// candidates of an end are the segments with an end within opt.max_gap_px of it. Deterministic: segments are tried
 /// in input order.
 std::vector<Path> link_segments(const std::vector<Segment>& segments, const MeshGeometry& g,
                                 const IdImage* img, const std::vector<FeatureEdge>& features,

@@ -1,8 +1,11 @@
 #include "link/make_paths.h"
 
+#include <algorithm>
 #include <cmath>
 
+#include "core/tolerances.h"
 #include "link/absorb_parasites.h"
+#include "link/chain_segments.h"
 #include "link/correct_overlaps.h"
 #include "link/fit_beziers.h"
 #include "link/link_naive.h"
@@ -18,13 +21,22 @@ LinkedPaths make_paths(const std::vector<Segment>& segments, const MeshGeometry&
     out.paths = link_naive(segments, g, opt.max_gap_px);
     return out;
   }
-  CorrectedSegments corrected = correct_overlaps(segments, opt);
+  if (!img) {  // segments from object space: exact as found, chained with no end moved
+    out.paths = chain_segments(segments, g, opt.max_angle_deg);
+    return out;
+  }
+  // The corrections reach no farther than the ID image's own resolution: at id-scale 2 and
+  // up they would otherwise merge and drop lines that are both within a pixel of the truth.
+  LinkOptions bounded = opt;
+  if (opt.absorb_px > 0.0)
+    bounded.absorb_px = std::min(opt.absorb_px, tol::kCorrectionReachIdPx / std::min(img->scale_x, img->scale_y));
+  CorrectedSegments corrected = correct_overlaps(segments, bounded);
   out.merged = corrected.merged;
-  AbsorbedSegments kept = absorb_parasites(std::move(corrected.segments), g.edge_mesh, opt.absorb_px);
+  AbsorbedSegments kept = absorb_parasites(std::move(corrected.segments), g.edge_mesh, bounded.absorb_px);
   out.eliminated = corrected.eliminated + kept.absorbed;
   out.absorbed = kept.absorbed;
-  out.paths = link_segments(kept.segments, g, img, features, opt);
-  out.absorbed_paths = absorb_parasite_paths(out.paths, opt.absorb_px);
+  out.paths = link_segments(kept.segments, g, img, features, bounded);
+  out.absorbed_paths = absorb_parasite_paths(out.paths, bounded.absorb_px);
   return out;
 }
 

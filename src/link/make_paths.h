@@ -21,8 +21,11 @@ struct LinkedPaths {
   size_t absorbed_paths = 0;  // paths removed by absorb_parasite_paths (0 in naive mode)
 };
 
-/// Hybrid mode: correct_overlaps, then link_segments (img may be null: see there).
-/// Naive mode: link_naive on the segments as they are.
+/// Hybrid mode with an ID image: correct_overlaps, absorb_parasites, link_segments and
+/// absorb_parasite_paths. Hybrid mode without one (img == nullptr: the segments come from
+/// object space, exact visibility): chain_segments, which moves and drops nothing, since the
+/// corrections exist for the ID image's noise. Naive mode: link_naive on the segments as
+/// they are.
 LinkedPaths make_paths(const std::vector<Segment>& segments, const MeshGeometry& g,
                        const IdImage* img, const std::vector<FeatureEdge>& features,
                        const LinkOptions& opt = {});

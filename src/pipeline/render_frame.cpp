@@ -21,8 +21,11 @@ VisibleSegments find_visible(const MeshGeometry& g, SceneRenderers& renderers, c
   Timer t;
   if (opt.visibility_mode == VisibilityMode::Exact) {
     VisibleSegments v;
-    v.segments = exact_visibility(g, cam, detected.features, opt.exact);
+    ExactVisibilityStats xs;
+    v.segments = exact_visibility(g, cam, detected.features, opt.exact, &xs);
     st.add_ms("visibility", t.ms());
+    st.add_count("exact.occluders", double(xs.occluders));
+    st.add_count("exact.candidate_tests", double(xs.candidate_tests));
     return v;
   }
   id_image = renderers.ids().render(cam, detected.features, opt.id_scale);

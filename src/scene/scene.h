@@ -71,6 +71,9 @@ struct Scene {
   /// The stages' settings: <lines>, <link>, <hatch>, <light>, <output id-scale>, and the
   /// command line's. frame.style is made from the style choices below (resolve_styles).
   FrameOptions frame;
+  /// --accuracy, <output accuracy>: when > 0, frame.visibility_mode and id_scale are chosen for
+  /// the scene so that the drawn lines are within this of exact (choose_setting) [output px].
+  double accuracy_px = 0.0;
   StyleChoice line_styles;            // <lines style silhouette-style …>: every mesh
   std::map<std::string, KindStyles> styles;  // <style name=…> definitions
   std::string style_preset;           // --style: this preset for every mesh and kind

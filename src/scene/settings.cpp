@@ -320,6 +320,13 @@ std::vector<Setting<Scene>> make_scene_settings() {
                         "visibility, slower); the ID image, id-scale × W by id-scale × H, must fit "
                         "the OpenGL's largest image side (16384 px with Debian 12's OSMesa)",
                         [](auto& s) -> auto& { return s.frame.id_scale; }));
+  t.push_back(number<S>({"output", "accuracy", "--accuracy", kLines}, px1000, "px",
+                        "when > 0, choose the visibility (id-scale, or exact) for the scene: "
+                        "the cheapest whose drawn lines are within this of exact, found by "
+                        "probing the first frame against exact visibility on sample tiles; "
+                        "overrides --visibility and --id-scale; below 0.1 always exact "
+                        "(docs/accuracy.md)",
+                        [](auto& s) -> auto& { return s.accuracy_px; }));
   t.push_back(choice<S>({"", "", "--visibility", kLines}, {"id", "exact"},
                         "id: the ID reference image; exact: object space, the reference of "
                         "docs/accuracy.md (slower, needs no OpenGL)",
@@ -343,7 +350,8 @@ std::vector<Setting<Scene>> make_scene_settings() {
 
   // <link>
   t.push_back(choice<S>({"link", "mode", "--linking", kLinking}, {"hybrid", "naive", "particles"},
-                        "hybrid: overlap correction and CHECK-MATCH linking; naive: the straw man "
+                        "hybrid: overlap correction and CHECK-MATCH linking (with --visibility "
+                        "exact: the segments chained as found, no end moved); naive: the straw man "
                         "(edges chained at mesh vertices, for comparison); particles: the ID "
                         "image's silhouette particles linked into strokes (Bourdev §6.4; needs "
                         "--visibility id)",
@@ -362,8 +370,8 @@ std::vector<Setting<Scene>> make_scene_settings() {
   t.push_back(number<S>({"link", "absorb", "--absorb", kLinking}, px1000, "px",
                         "reach of the corrections: segments and paths lying wholly within this "
                         "of longer ones are dropped as parasites, and merges only join segments "
-                        "within it of each other; 0 keeps every parasite and corrects as the "
-                        "paper does",
+                        "within it of each other (at most one ID-image pixel); 0 keeps every "
+                        "parasite and corrects as the paper does",
                         [](auto& s) -> auto& { return s.frame.link.absorb_px; }));
   t.push_back(number<S>({"link", "smooth", "--smooth", kLinking}, px1000, "px",
                         "when > 0, paths are drawn as cubic Béziers within this distance of "
