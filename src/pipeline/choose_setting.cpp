@@ -17,33 +17,39 @@
 namespace inkline {
 namespace {
 
-struct Tile {
-  glm::dvec2 lo, hi;  // [output px]
+// The sample tiles: a lattice of tol::kAccuracyTilePx squares over the image, of which one in
+// kAccuracyTileStride along each row is sampled, the rows shifted by kAccuracyTileShift so
+// that every part of the image has a sampled tile near it.
+struct Tiles {
+  int width = 0, height = 0, nx = 0, ny = 0;
+  Tiles(int w, int h)
+      : width(w), height(h), nx(int(std::ceil(w / tol::kAccuracyTilePx))), ny(int(std::ceil(h / tol::kAccuracyTilePx))) {}
+  static bool sampled(int x, int y) { return (x + tol::kAccuracyTileShift * y) % tol::kAccuracyTileStride == 0; }
+  size_t count() const {
+    size_t n = 0;
+    for (int y = 0; y < ny; ++y)
+      for (int x = 0; x < nx; ++x) n += sampled(x, y);
+    return n;
+  }
+  // Calls f(lo, hi) for each sampled tile meeting the box [lo, hi] grown by grow.
+  template <class F>
+  void each_near(glm::dvec2 lo, glm::dvec2 hi, double grow, F f) const {
+    const double t = tol::kAccuracyTilePx;
+    const int x0 = std::max(0, int(std::floor((lo.x - grow) / t))), x1 = std::min(nx - 1, int(std::floor((hi.x + grow) / t)));
+    const int y0 = std::max(0, int(std::floor((lo.y - grow) / t))), y1 = std::min(ny - 1, int(std::floor((hi.y + grow) / t)));
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x)
+        if (sampled(x, y))
+          f(glm::dvec2(x * t, y * t), glm::dvec2(std::min((x + 1) * t, double(width)), std::min((y + 1) * t, double(height))));
+  }
 };
-
-// The sample tiles: a lattice of tol::kAccuracyTilePx squares, one in kAccuracyTileStride
-// along each diagonal row, so that every part of the image has one near it.
-std::vector<Tile> sample_tiles(int width, int height) {
-  const double t = tol::kAccuracyTilePx;
-  const int nx = int(std::ceil(width / t)), ny = int(std::ceil(height / t));
-  std::vector<Tile> out;
-  for (int y = 0; y < ny; ++y)
-    for (int x = 0; x < nx; ++x)
-      if ((x + tol::kAccuracyTileShift * y) % tol::kAccuracyTileStride == 0)
-        out.push_back({{x * t, y * t}, {std::min((x + 1) * t, double(width)), std::min((y + 1) * t, double(height))}});
-  return out;
-}
-
-bool touches(const Tile& tile, glm::dvec2 lo, glm::dvec2 hi, double grow) {
-  return lo.x <= tile.hi.x + grow && hi.x >= tile.lo.x - grow && lo.y <= tile.hi.y + grow && hi.y >= tile.lo.y - grow;
-}
 
 using Lines = std::vector<std::vector<glm::dvec2>>;
 
 // Share of a's length inside the tiles within px of b (1 when a has none there), and that
 // length: a is sampled every tol::kAccuracySampleStepPx along its pieces clipped to each tile
 // (the same points whatever px, so that the share never falls as px grows).
-double share_within(const Lines& a, const Lines& b, const std::vector<Tile>& tiles, double px, double* length) {
+double share_within(const Lines& a, const Lines& b, const Tiles& tiles, double px, double* length) {
   std::vector<glm::dvec2> ba, bb;
   for (const auto& l : b)
     for (size_t i = 0; i + 1 < l.size(); ++i) ba.push_back(l[i]), bb.push_back(l[i + 1]);
@@ -53,12 +59,11 @@ double share_within(const Lines& a, const Lines& b, const std::vector<Tile>& til
   for (const auto& l : a)
     for (size_t i = 0; i + 1 < l.size(); ++i) {
       const glm::dvec2 p = l[i], q = l[i + 1];
-      for (const Tile& tile : tiles) {
-        if (!touches(tile, glm::min(p, q), glm::max(p, q), 0.0)) continue;
+      tiles.each_near(glm::min(p, q), glm::max(p, q), 0.0, [&](glm::dvec2 lo, glm::dvec2 hi) {
         double s0 = 0.0, s1 = 1.0;
-        if (!geom::clip_box(p, q, tile.lo, tile.hi, s0, s1)) continue;
+        if (!geom::clip_box(p, q, lo, hi, s0, s1)) return;
         const double len = glm::length(q - p) * (s1 - s0);
-        if (!(len > 0.0)) continue;
+        if (!(len > 0.0)) return;
         const int n = std::max(1, int(std::ceil(len / step)));
         int hits = 0;
         for (int k = 0; k < n; ++k) {
@@ -69,7 +74,7 @@ double share_within(const Lines& a, const Lines& b, const std::vector<Tile>& til
         }
         inside += len;
         near += len * hits / n;
-      }
+      });
     }
   if (length) *length = inside;
   return inside > 0.0 ? near / inside : 1.0;
@@ -103,8 +108,8 @@ SettingChoice choose_setting(const MeshGeometry& g, const Camera& cam, const Fra
   // The exact mode's paths for the feature edges that reach the sample tiles, grown by a fixed
   // margin (the same edges whatever px: the comparison and the exact mode's cost estimate
   // then never change with px but for the distance itself).
-  const std::vector<Tile> tiles = sample_tiles(cam.width, cam.height);
-  out.sample_tiles = tiles.size();
+  const Tiles tiles(cam.width, cam.height);
+  out.sample_tiles = tiles.count();
   const glm::dmat4 vp = cam.view_projection();
   std::vector<FeatureEdge> sample;
   for (const FeatureEdge& f : detected.features) {
@@ -112,12 +117,10 @@ SettingChoice choose_setting(const MeshGeometry& g, const Camera& cam, const Fra
     const auto c = geom::clip_edge(vp * glm::dvec4(g.positions[e.v0], 1.0), vp * glm::dvec4(g.positions[e.v1], 1.0),
                                    cam.width, cam.height);
     if (!c) continue;
-    const glm::dvec2 a(c->p0), b(c->p1), lo = glm::min(a, b), hi = glm::max(a, b);
-    for (const Tile& t : tiles)
-      if (touches(t, lo, hi, tol::kAccuracyTileMarginPx)) {
-        sample.push_back(f);
-        break;
-      }
+    const glm::dvec2 a(c->p0), b(c->p1);
+    bool near = false;
+    tiles.each_near(glm::min(a, b), glm::max(a, b), tol::kAccuracyTileMarginPx, [&](glm::dvec2, glm::dvec2) { near = true; });
+    if (near) sample.push_back(f);
   }
   out.sample_features = sample.size();
   ExactVisibilityStats xs;
@@ -150,7 +153,7 @@ SettingChoice choose_setting(const MeshGeometry& g, const Camera& cam, const Fra
       out.mode = VisibilityMode::IdImage;
       out.id_scale = k;
       out.reason = "id-scale " + fmt(k) + ": its lines are within " + fmt(px) + " px of exact on " +
-                   std::to_string(tiles.size()) + " sample tiles (precision " + share(p.precision) + ", recall " +
+                   std::to_string(out.sample_tiles) + " sample tiles (precision " + share(p.precision) + ", recall " +
                    share(p.recall) + "); modelled " + ms(p.cost_estimate_ms) + " against " +
                    ms(exact.cost_estimate_ms) + " exact";
       if (!failed.empty()) out.reason += "; not within it: " + failed;
