@@ -76,7 +76,7 @@ TEST(coherence, the_triceratops_turntable_crawls_far_less_than_without) {
     ASSERT_EQ(r.code, 0) << r.output;
   }
   const double on = mean(jumped(dir, "on-", 20)), off = mean(jumped(dir, "off-", 20));
-  // Measured (docs/accuracy.md, "Coherence"): 0.108 on, 0.78 off.
+  // Measured (docs/accuracy.md, "Coherence"): 0.115 on, 0.78 off.
   EXPECT_LE(on, 0.13);
   EXPECT_LE(on, 0.25 * off);
   // The stats say where the phases came from.
