@@ -80,13 +80,15 @@ FrameStats frame_stats(const FrameResult& r, const PreparedScene& prepared, doub
 // Counts for the first frame's stats (the --accuracy choice), appended after its own.
 using ExtraCounts = std::vector<std::pair<std::string, double>>;
 
+// What render_command made once for the scene before its frames.
+struct SceneSetup {
+  double gl_setup_ms = 0.0;  // making the renderers
+  ExtraCounts extra;         // for the first frame's stats
+};
+
 int render_still(const RenderArgs& args, const Scene& scene, const PreparedScene& prepared,
-                 const FrameOptions& opt, const Timer& total, const ExtraCounts& extra) {
-  // OpenGL context, mesh uploads, shader compilation: once per scene, not per frame, and
-  // only for what the scene draws with.
-  Timer gl_setup;
-  SceneRenderers renderers(prepared.geometry, opt);
-  const double gl_setup_ms = gl_setup.ms();
+                 const FrameOptions& opt, SceneRenderers& renderers, const SceneSetup& setup,
+                 const Timer& total) {
   FrameResult result = render_frame(prepared.geometry, prepared.camera, opt, renderers, 1);
 
   // Every file of the frame, and the stats, appear together or not at all.
@@ -101,12 +103,12 @@ int render_still(const RenderArgs& args, const Scene& scene, const PreparedScene
   FrameStats stats;
   stats.frame = result.stats.frame;
   stats.add_ms("load", prepared.load_ms);
-  stats.add_ms("gl_setup", gl_setup_ms);
+  stats.add_ms("gl_setup", setup.gl_setup_ms);
   stats.add_ms(result.stats.ms);
   stats.add_ms("export", export_ms);
   stats.add_ms("total", total.ms());
   stats.counts = result.stats.counts;
-  stats.counts.insert(stats.counts.end(), extra.begin(), extra.end());
+  stats.counts.insert(stats.counts.end(), setup.extra.begin(), setup.extra.end());
   add_faces_dropped(stats, prepared);
   if (!args.stats_path.empty()) files.add(args.stats_path, stats_json({stats}));
   const std::vector<std::string> written = files.commit();
@@ -116,7 +118,8 @@ int render_still(const RenderArgs& args, const Scene& scene, const PreparedScene
 }
 
 int render_sequence(const RenderArgs& args, const Scene& scene, const PreparedScene& prepared,
-                    const FrameOptions& opt, const Timer& total, const ExtraCounts& extra) {
+                    const FrameOptions& opt, SceneRenderers& renderers, const SceneSetup& setup,
+                    const Timer& total) {
   const SequencePlan plan = plan_sequence(scene);
   const int count = plan.frames.count();
   const Routes routes = route(scene, count);
@@ -135,11 +138,9 @@ int render_sequence(const RenderArgs& args, const Scene& scene, const PreparedSc
     return true;
   };
 
-  Timer gl_setup;
-  SceneRenderers renderers(prepared.geometry, opt);
   SequenceStats seq;
   seq.load_ms = prepared.load_ms;
-  seq.gl_setup_ms = gl_setup.ms();
+  seq.gl_setup_ms = setup.gl_setup_ms;
   Sequence sequence(scene, prepared, opt, plan);
   std::vector<std::unique_ptr<SequenceFile>> whole;
   for (const std::string& p : routes.whole)
@@ -182,7 +183,7 @@ int render_sequence(const RenderArgs& args, const Scene& scene, const PreparedSc
     seq.writing_ms += export_ms;
     ++seq.frames;
     stats.push_back(frame_stats(r, prepared, export_ms, frame_timer.ms()));
-    if (stats.size() == 1) stats[0].counts.insert(stats[0].counts.end(), extra.begin(), extra.end());
+    if (stats.size() == 1) stats[0].counts.insert(stats[0].counts.end(), setup.extra.begin(), setup.extra.end());
     progress.frame_done();
   }
   // The files of the whole sequence and the stats appear together or not at all.
@@ -257,15 +258,13 @@ void check_image_sizes(const Scene& scene, const FrameOptions& opt) {
 
 // --accuracy: the visibility setting for the scene, chosen on its first frame as loaded (a
 // sequence keeps it for every frame), said on stderr and in the first frame's stats.
+// renderers must have an ID rasterizer unless the request is below tol::kAccuracyExactBelowPx.
 void choose_visibility(const RenderArgs& args, const Scene& scene, const PreparedScene& prepared,
-                       FrameOptions& opt, ExtraCounts& counts) {
+                       SceneRenderers& renderers, FrameOptions& opt, ExtraCounts& counts) {
   Timer t;
   const double px = scene.accuracy_px;
-  RendererNeeds needs;
-  needs.id_image = px >= tol::kAccuracyExactBelowPx;
-  SceneRenderers probe_renderers(prepared.geometry, needs);
-  const int max_side = needs.id_image ? shared_gl_context().max_size() : 0;
-  const SettingChoice c = choose_setting(prepared.geometry, prepared.camera, opt, px, probe_renderers, max_side);
+  const int max_side = renderers.has_ids() ? shared_gl_context().max_size() : 0;
+  const SettingChoice c = choose_setting(prepared.geometry, prepared.camera, opt, px, renderers, max_side);
   opt.visibility_mode = c.mode;
   if (c.mode == VisibilityMode::IdImage) opt.id_scale = c.id_scale;
   if (!args.quiet) std::cerr << "inkline: --accuracy " << format_number(px) << ": " << c.reason << '\n';
@@ -315,10 +314,19 @@ int render_command(const RenderArgs& args) {
                                    "'--visibility id': give one of them");
   check_image_sizes(scene, opt);
   const PreparedScene prepared = prepare_scene(scene);
-  ExtraCounts extra;
-  if (scene.accuracy_px > 0.0) choose_visibility(args, scene, prepared, opt, extra);
-  if (is_sequence(scene)) return render_sequence(args, scene, prepared, opt, total, extra);
-  return render_still(args, scene, prepared, opt, total, extra);
+
+  // OpenGL context, mesh uploads, shader compilation: once per scene, not per frame, and only
+  // for what the scene draws with (and for the ID images --accuracy probes with, which are
+  // then the frames' too).
+  RendererNeeds needs = renderer_needs(opt);
+  if (scene.accuracy_px > 0.0) needs.id_image = scene.accuracy_px >= tol::kAccuracyExactBelowPx;
+  Timer gl_setup;
+  SceneRenderers renderers(prepared.geometry, needs);
+  SceneSetup setup;
+  setup.gl_setup_ms = gl_setup.ms();
+  if (scene.accuracy_px > 0.0) choose_visibility(args, scene, prepared, renderers, opt, setup.extra);
+  if (is_sequence(scene)) return render_sequence(args, scene, prepared, opt, renderers, setup, total);
+  return render_still(args, scene, prepared, opt, renderers, setup, total);
 }
 
 }  // namespace inkline

@@ -2,6 +2,7 @@
 // Small math every stage shares, defined once: π and angle conversions, the distance from a
 // point to a segment, and points of a cubic Bézier. glm and std only.
 #include <algorithm>
+#include <cmath>
 #include <numbers>
 
 #include <glm/glm.hpp>
@@ -16,6 +17,12 @@ constexpr double radians(double deg) { return deg * (kPi / 180.0); }
 constexpr double degrees(double rad) { return rad * 180.0 / kPi; }
 
 /// Parameter in [0, 1] of the point of segment a–b nearest to p (0 for a zero-length one).
+/// The angle between directions u and v [degrees], 0 to 180 (atan2 of |cross| and dot: exact
+/// near 0 and 180, where acos of a normalised dot is not).
+inline double angle_between_deg(glm::dvec2 u, glm::dvec2 v) {
+  return degrees(std::atan2(std::fabs(u.x * v.y - u.y * v.x), glm::dot(u, v)));
+}
+
 inline double nearest_on_segment(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b) {
   const glm::dvec2 d = b - a;
   const double dd = glm::dot(d, d);

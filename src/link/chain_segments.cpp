@@ -25,11 +25,6 @@ struct End {
   uint8_t end = 0;
 };
 
-// Angle between directions u and v [degrees], 0 to 180.
-double angle_deg(glm::dvec2 u, glm::dvec2 v) {
-  return degrees(std::atan2(std::fabs(u.x * v.y - u.y * v.x), glm::dot(u, v)));
-}
-
 }  // namespace
 
 std::vector<Path> chain_segments(const std::vector<Segment>& segs, const MeshGeometry& g,
@@ -86,7 +81,7 @@ std::vector<Path> chain_segments(const std::vector<Segment>& segs, const MeshGeo
         const Segment& N = segs[size_t(ends[j].seg)];
         const glm::dvec2 out = ends[i].end == 1 ? S.b - S.a : S.a - S.b;  // leaving S
         const glm::dvec2 in = ends[j].end == 0 ? N.b - N.a : N.a - N.b;   // entering N
-        const double theta = angle_deg(out, in);
+        const double theta = angle_between_deg(out, in);
         if (theta < max_angle_deg) pairs.push_back({theta, i, j});
       }
     std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) {

@@ -12,11 +12,6 @@
 namespace inkline {
 namespace {
 
-// Angle between directions u and v [degrees], 0 to 180.
-double angle_deg(glm::dvec2 u, glm::dvec2 v) {
-  return degrees(std::atan2(std::fabs(u.x * v.y - u.y * v.x), glm::dot(u, v)));
-}
-
 struct Link {
   SegmentEnd other;
   double theta_deg = 0.0;  // angle of this link
@@ -256,7 +251,7 @@ class Linker {
     // Two visible runs of one edge lie on its one image-space line: their angle is 0 by
     // construction (computing it from the rounded endpoints gives noise of ~1e-6°, which
     // would decide between equally aligned candidates at random).
-    const double theta = S.edge == N.edge && glm::dot(u, v) > 0.0 ? 0.0 : angle_deg(u, v);
+    const double theta = S.edge == N.edge && glm::dot(u, v) > 0.0 ? 0.0 : angle_between_deg(u, v);
     if (theta >= opt_.max_angle_deg) return;
     const glm::dvec2 p = end(s, e), q = end(n, f);
     // Departure (docs/pipeline.md, "Linking"): ends overlapping by at most
@@ -276,7 +271,7 @@ class Linker {
     if (!at_midpoint) {
       const glm::dvec2 from = m.at_s.has_via ? m.at_s.point : p, to = m.at_n.has_via ? m.at_n.point : q;
       if (glm::length(to - from) > tol::kLinkBridgeFreePx &&
-          (angle_deg(u, to - from) >= opt_.max_angle_deg || angle_deg(to - from, v) >= opt_.max_angle_deg))
+          (angle_between_deg(u, to - from) >= opt_.max_angle_deg || angle_between_deg(to - from, v) >= opt_.max_angle_deg))
         return;
     }
     const Link& ls = links_[idx(s, e)];
