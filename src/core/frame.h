@@ -7,6 +7,7 @@
 
 #include "core/edge_kind.h"
 #include "core/stroke.h"
+#include "core/units.h"
 
 namespace inkline {
 
@@ -14,8 +15,10 @@ namespace inkline {
 /// lines (docs/design.md, "Layers").
 enum class LayerKind : uint8_t {
   Hatching,  // pen-and-ink hatching strokes
+  Hidden,    // occluded feature lines (--hidden): dashed, thinner, under the visible ones
   Lines,     // visible feature lines
 };
+
 
 struct Layer {
   static constexpr uint32_t kAllMeshes = 0xffffffffu;
@@ -39,6 +42,9 @@ struct Frame {
   int number = 1;            // frame number, substituted for #### in output patterns
   int width = 512;           // [output px]
   int height = 512;
+  /// How big an output px is on paper [mm / output px]: what the writers give the file's
+  /// physical size from, and what plotter travel is measured in.
+  double mm_per_px = kDefaultMmPerPx;
   std::vector<Layer> layers;  // in drawing order
 
   /// Adds a layer where its kind draws: after every layer of the same or a lower kind.

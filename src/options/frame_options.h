@@ -5,6 +5,7 @@
 // papers' values and inkline's measured choices, written in each struct.
 #include <glm/glm.hpp>
 
+#include "core/units.h"
 #include "options/detect_options.h"
 #include "options/hatch_options.h"
 #include "options/link_options.h"
@@ -27,6 +28,9 @@ struct FrameOptions {
   /// frame to frame (with --linking particles, the particles linked into strokes are the
   /// frame's paths).
   ParticleOptions particles;
+  /// How big an output px is on paper (set from --page and --scale by prepare_scene):
+  /// what widths and lengths given in mm are converted with [mm / output px].
+  double mm_per_px = kDefaultMmPerPx;
   double line_width_px = 1.5;  // pen width of the plain line strokes [output px]
   bool color_paths = false;    // plain line strokes: each path in its own colour (path_colour)
   /// Stylize (hybrid §6): styles per mesh and kind; disabled = the plain line strokes above.

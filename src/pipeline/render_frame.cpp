@@ -116,6 +116,7 @@ FrameResult render_frame(const MeshGeometry& g, const Camera& cam, const FrameOp
   out.frame.number = frame_number;
   out.frame.width = cam.width;
   out.frame.height = cam.height;
+  out.frame.mm_per_px = opt.mm_per_px;
   Timer t;
 
   const DetectedEdges detected =
