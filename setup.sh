@@ -18,8 +18,8 @@ PACKAGES=(build-essential cmake ninja-build pkg-config
           libopenmesh-dev libcgal-dev libglm-dev libosmesa6-dev libcairo2-dev libpugixml-dev
           libgtest-dev libbenchmark-dev libcgal-demo)
 # Only the tests use these: chromium plays the animated SVG of a sequence, poppler-utils'
-# pdfinfo counts a sequence PDF's pages.
-TEST_PACKAGES=(chromium poppler-utils)
+# pdfinfo counts a sequence PDF's pages and measures pages, inkscape reads the layers back.
+TEST_PACKAGES=(chromium poppler-utils inkscape)
 # The fuzz targets are built with clang and run with libFuzzer (part of the test command).
 FUZZ_PACKAGES=(clang-14 libclang-rt-14-dev)
 

@@ -87,13 +87,15 @@ class PdfWriter final : public Writer {
     if (surface_) cairo_surface_destroy(surface_);
   }
   void add(const Frame& frame, int) override {
+    const PageBox box = page_box(frame);
     if (!surface_) {  // sized by the first frame, as every page is
-      surface_ = cairo_pdf_surface_create_for_stream(write_to_output, &out_, frame.width, frame.height);
-      set_pdf_metadata(surface_);
+      surface_ = cairo_pdf_surface_create_for_stream(write_to_output, &out_, box.width_pt, box.height_pt);
+      set_pdf_metadata(surface_, frame);
     }
     out_.check();
     check_cairo(cairo_surface_status(surface_), path_);
     cairo_t* cr = cairo_create(surface_);
+    if (box.pt_per_px != 1.0) cairo_scale(cr, box.pt_per_px, box.pt_per_px);
     draw_frame(cr, frame);
     cairo_show_page(cr);
     const cairo_status_t st = cairo_status(cr);
@@ -165,8 +167,19 @@ class SvgWriter final : public Writer {
     pugi::xml_document doc;
     if (!doc.load_buffer(svg.data(), svg.size()))
       throw InternalError(path_ + ": Cairo's SVG of frame " + std::to_string(frame.number) + " does not parse");
-    const pugi::xml_node root = doc.document_element();
+    pugi::xml_node root = doc.document_element();
     if (!started_) out_.write(header(root));
+    // The document's title, description and metadata once, before the frames; the frames'
+    // groups hold their layers.
+    for (const char* name : {"title", "desc", "metadata"})
+      while (pugi::xml_node c = root.child(name)) {
+        if (!started_) {
+          StringWriter w;
+          c.print(w, "", pugi::format_raw | pugi::format_no_declaration);
+          out_.write(w.text + "\n");
+        }
+        root.remove_child(c);
+      }
     started_ = true;
     pugi::xml_node g = doc.append_child("g");
     g.append_attribute("id") = id.c_str();

@@ -20,6 +20,7 @@
 #include "raster/scene_renderers.h"
 #include "scene/load_scene.h"
 #include "scene/parse_text.h"
+#include "scene/resolve_page.h"
 #include "scene/resolve_styles.h"
 
 namespace fs = std::filesystem;
@@ -298,6 +299,7 @@ Scene make_scene(const RenderArgs& args) {
     scene.meshes.push_back(fitted_mesh(args.input));
   }
   apply_settings(args, scene);
+  resolve_page(scene);
   for (const auto& p : scene.output.patterns()) format_of(p);  // bad extensions fail early
   if (is_sequence(scene)) route(scene, plan_sequence(scene).frames.count());  // and bad routes
   return scene;
@@ -314,6 +316,7 @@ int render_command(const RenderArgs& args) {
                                    "'--visibility id': give one of them");
   check_image_sizes(scene, opt);
   const PreparedScene prepared = prepare_scene(scene);
+  for (const std::string& w : prepared.warnings) std::cerr << "inkline: warning: " << w << '\n';
 
   // OpenGL context, mesh uploads, shader compilation: once per scene, not per frame, and only
   // for what the scene draws with (and for the ID images --accuracy probes with, which are

@@ -21,6 +21,15 @@ constexpr EdgeKind operator&(EdgeKind a, EdgeKind b) {
 }
 constexpr bool any(EdgeKind k) { return k != EdgeKind::None; }
 
+/// The one kind a line of kinds k is drawn, styled and layered as: the first of silhouette,
+/// border, crease that it has (a path holds several only with --join-kinds or --linking
+/// particles); None for none.
+constexpr EdgeKind primary_kind(EdgeKind k) {
+  for (EdgeKind one : {EdgeKind::Silhouette, EdgeKind::Border, EdgeKind::Crease})
+    if (any(k & one)) return one;
+  return EdgeKind::None;
+}
+
 /// "silhouette", "border", "crease", or a comma-joined list of them; "none" for no kind.
 std::string to_string(EdgeKind k);
 

@@ -45,6 +45,11 @@ struct Frame {
   /// How big an output px is on paper [mm / output px]: what the writers give the file's
   /// physical size from, and what plotter travel is measured in.
   double mm_per_px = kDefaultMmPerPx;
+  /// The paper the frame is drawn on (--page, --scale), its strokes in page px from its
+  /// top-left corner; 0 = none: the image is the page (SVG in px, PDF a point per px).
+  double paper_width_mm = 0.0, paper_height_mm = 0.0;
+  bool paper_in_inches = false;  // the SVG gives the paper's size in inches (letter, WxHin)
+  std::string title, description;  // document metadata (SVG <title>, <desc>, <metadata>; PDF)
   std::vector<Layer> layers;  // in drawing order
 
   /// Adds a layer where its kind draws: after every layer of the same or a lower kind.
@@ -52,6 +57,18 @@ struct Frame {
   /// The first layer of a kind, or null.
   const Layer* find(LayerKind kind) const;
   Layer* find(LayerKind kind);
+  /// Every stroke of the layers of a kind, in drawing order.
+  std::vector<Stroke> strokes(LayerKind kind) const;
 };
+
+/// The lines of a frame as its layers hold them (docs/design.md, "Layers"): one layer per
+/// scene mesh and kind of line, creases first, then borders, then silhouettes (the outline
+/// drawn last, on top), and within a kind by mesh. Each stroke goes to the layer of its
+/// mesh and primary_kind; strokes keep their order; empty layers are left out. Names: the
+/// kind ("silhouette") in a scene of one mesh, else "mesh N silhouette" (N from 1).
+std::vector<Layer> split_lines(const Layer& lines, uint32_t meshes);
+
+/// A layer's name for a kind of line (or none) and a mesh, as split_lines names them.
+std::string layer_name(const char* what, uint32_t mesh, uint32_t meshes);
 
 }  // namespace inkline

@@ -1,5 +1,6 @@
 #pragma once
 // A drawable mark: what export/ draws. Plain data; export/ sees only this and frame.h.
+#include <cstdint>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -31,7 +32,8 @@ struct Stroke {
   std::vector<double> dash;
   double dash_offset = 0.0;  // [output px]
   Rgba color;
-  EdgeKind kind = EdgeKind::None;
+  EdgeKind kind = EdgeKind::None;  // the kinds of line it draws (a feature line's)
+  uint32_t mesh = 0;               // the scene mesh it draws (a feature line's)
 };
 
 }  // namespace inkline

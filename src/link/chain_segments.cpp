@@ -13,10 +13,11 @@ namespace {
 // Where an end meets others: a mesh vertex, or else its exact point.
 struct Joint {
   uint32_t mesh = 0;
+  uint8_t kind = 0;  // the segment's kind, or 0 when kinds join
   bool at_vertex = false;
   uint32_t vertex = 0;
   double x = 0.0, y = 0.0;
-  auto key() const { return std::make_tuple(mesh, at_vertex, vertex, x, y); }
+  auto key() const { return std::make_tuple(mesh, kind, at_vertex, vertex, x, y); }
 };
 
 struct End {
@@ -28,7 +29,7 @@ struct End {
 }  // namespace
 
 std::vector<Path> chain_segments(const std::vector<Segment>& segs, const MeshGeometry& g,
-                                 double max_angle_deg) {
+                                 double max_angle_deg, bool join_kinds) {
   std::vector<End> ends;
   ends.reserve(2 * segs.size());
   for (size_t i = 0; i < segs.size(); ++i) {
@@ -39,6 +40,7 @@ std::vector<Path> chain_segments(const std::vector<Segment>& segs, const MeshGeo
       end.seg = int32_t(i);
       end.end = e;
       end.joint.mesh = s.edge < g.edge_mesh.size() ? g.edge_mesh[s.edge] : 0;
+      end.joint.kind = join_kinds ? 0 : uint8_t(s.kind);
       const double t = e == 0 ? s.ta : s.tb;
       if (known && t == double(e)) {
         end.joint.at_vertex = true;

@@ -19,8 +19,9 @@ namespace inkline {
 /// free and θ < max_angle_deg (θmax); ties go to the lower segment indices. Ends left over
 /// stay path ends. Nothing is merged,
 /// moved or dropped: every point of a path is an end of a segment as found, so a path is as
-/// exact as its segments. Paths as assemble_paths gives them; deterministic.
+/// exact as its segments. Unless join_kinds, only ends of segments of the same kind meet, so
+/// that each path holds one kind of line. Paths as assemble_paths gives them; deterministic.
 std::vector<Path> chain_segments(const std::vector<Segment>& segments, const MeshGeometry& g,
-                                 double max_angle_deg = 45.0);
+                                 double max_angle_deg = 45.0, bool join_kinds = false);
 
 }  // namespace inkline

@@ -8,7 +8,7 @@
 namespace inkline {
 
 std::vector<Path> link_naive(const std::vector<Segment>& segs, const MeshGeometry& g,
-                             double max_gap_px) {
+                             double max_gap_px, bool join_kinds) {
   // For each edge, its segments in edge order; the first one's a end faces v0, the last
   // one's b end faces v1. Ends facing a vertex: (vertex, segment, end).
   std::vector<std::pair<uint32_t, int32_t>> by_edge;  // (edge, segment)
@@ -24,13 +24,15 @@ std::vector<Path> link_naive(const std::vector<Segment>& segs, const MeshGeometr
     links[2 * size_t(s) + e] = {n, f};
     links[2 * size_t(n) + f] = {s, e};
   };
-  std::vector<std::tuple<uint32_t, int32_t, uint8_t>> at_vertex;
+  // (vertex, kind or 0 when kinds join, segment, end)
+  std::vector<std::tuple<uint32_t, uint8_t, int32_t, uint8_t>> at_vertex;
   for (size_t i = 0; i < by_edge.size();) {
     size_t j = i;
     while (j < by_edge.size() && by_edge[j].first == by_edge[i].first) ++j;
     const MeshEdge& e = g.edges[by_edge[i].first];
-    at_vertex.emplace_back(e.v0, by_edge[i].second, 0);
-    at_vertex.emplace_back(e.v1, by_edge[j - 1].second, 1);
+    const uint8_t kind = join_kinds ? 0 : uint8_t(segs[size_t(by_edge[i].second)].kind);
+    at_vertex.emplace_back(e.v0, kind, by_edge[i].second, 0);
+    at_vertex.emplace_back(e.v1, kind, by_edge[j - 1].second, 1);
     for (size_t k = i + 1; k < j; ++k) link(by_edge[k - 1].second, 1, by_edge[k].second, 0);
     i = j;
   }
@@ -39,10 +41,13 @@ std::vector<Path> link_naive(const std::vector<Segment>& segs, const MeshGeometr
   // Pair the ends facing each vertex, in order, whatever the angle between them.
   for (size_t i = 0; i < at_vertex.size();) {
     size_t j = i;
-    while (j < at_vertex.size() && std::get<0>(at_vertex[j]) == std::get<0>(at_vertex[i])) ++j;
+    auto same = [&](size_t a, size_t b) {
+      return std::get<0>(at_vertex[a]) == std::get<0>(at_vertex[b]) && std::get<1>(at_vertex[a]) == std::get<1>(at_vertex[b]);
+    };
+    while (j < at_vertex.size() && same(i, j)) ++j;
     for (size_t k = i; k + 1 < j; k += 2) {
-      const auto [v0, s, e] = at_vertex[k];
-      const auto [v1, n, f] = at_vertex[k + 1];
+      const auto [v0, k0, s, e] = at_vertex[k];
+      const auto [v1, k1, n, f] = at_vertex[k + 1];
       if (s != n) link(s, e, n, f);
     }
     i = j;

@@ -245,6 +245,7 @@ class Linker {
     if (mesh_of(s) != mesh_of(n)) return;
     const Segment& S = segs_[size_t(s)];
     const Segment& N = segs_[size_t(n)];
+    if (!opt_.join_kinds && S.kind != N.kind) return;
     // Directions of travel: out of s through e, into n through f.
     const glm::dvec2 u = e == 1 ? S.b - S.a : S.a - S.b;
     const glm::dvec2 v = f == 0 ? N.b - N.a : N.a - N.b;

@@ -18,11 +18,11 @@ LinkedPaths make_paths(const std::vector<Segment>& segments, const MeshGeometry&
                        const LinkOptions& opt) {
   LinkedPaths out;
   if (opt.mode == LinkMode::Naive) {
-    out.paths = link_naive(segments, g, opt.max_gap_px);
+    out.paths = link_naive(segments, g, opt.max_gap_px, opt.join_kinds);
     return out;
   }
   if (!img) {  // segments from object space: exact as found, chained with no end moved
-    out.paths = chain_segments(segments, g, opt.max_angle_deg);
+    out.paths = chain_segments(segments, g, opt.max_angle_deg, opt.join_kinds);
     return out;
   }
   // The corrections reach no farther than the ID image's own resolution: at id-scale 2 and
@@ -66,6 +66,7 @@ std::vector<Stroke> path_strokes(const std::vector<Path>& paths, double width_px
     st.closed = p.closed;
     st.width = width_px;
     st.kind = p.kind;
+    st.mesh = p.mesh;
     if (smooth_px > 0.0 && p.points.size() >= 2) {
       st.points = fit_beziers(p.points, p.closed, fit);
       st.cubic = st.points.size() >= 4;

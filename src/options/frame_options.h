@@ -9,6 +9,7 @@
 #include "options/detect_options.h"
 #include "options/hatch_options.h"
 #include "options/link_options.h"
+#include "options/page_options.h"
 #include "options/particle_options.h"
 #include "options/style.h"
 #include "options/visibility_options.h"
@@ -31,6 +32,8 @@ struct FrameOptions {
   /// How big an output px is on paper (set from --page and --scale by prepare_scene):
   /// what widths and lengths given in mm are converted with [mm / output px].
   double mm_per_px = kDefaultMmPerPx;
+  /// The paper and where the image lies on it (resolve_page); no page by default.
+  PageOptions page;
   double line_width_px = 1.5;  // pen width of the plain line strokes [output px]
   bool color_paths = false;    // plain line strokes: each path in its own colour (path_colour)
   /// Stylize (hybrid §6): styles per mesh and kind; disabled = the plain line strokes above.

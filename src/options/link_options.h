@@ -31,6 +31,10 @@ struct LinkOptions {
   double absorb_px = 1.0;  // [output px]
   /// Rounds of the divorced segments' "second chance" (§5.3) before giving up.
   int second_chance_rounds = 4;  // [1]
+  /// false: a path holds one kind of line (silhouette, border or crease), so that each kind
+  /// can be drawn, weighted and layered on its own; true: a silhouette may run on into the
+  /// crease or border it meets, as one stroke (the output before layers by kind).
+  bool join_kinds = false;
   /// When > 0, each path is drawn as cubic Béziers that stay within this distance of its
   /// polyline; 0 draws the polyline itself.
   double smooth_px = 0.0;  // [output px]

@@ -124,7 +124,7 @@ SettingChoice choose_setting(const MeshGeometry& g, const Camera& cam, const Fra
   }
   out.sample_features = sample.size();
   ExactVisibilityStats xs;
-  const Lines exact_lines = path_polylines(chain_segments(exact_visibility(g, cam, sample, opt.exact, &xs), g, opt.link.max_angle_deg));
+  const Lines exact_lines = path_polylines(chain_segments(exact_visibility(g, cam, sample, opt.exact, &xs), g, opt.link.max_angle_deg, opt.link.join_kinds));
   const double per_feature = sample.empty() ? 0.0 : double(xs.candidate_tests) / double(sample.size());
   exact.cost_estimate_ms = (tol::kCostExactNsPerTest * per_feature * double(out.features) +
                             tol::kCostExactNsPerFace * double(g.n_faces())) * 1e-6;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "core/math.h"
 #include "core/tolerances.h"
@@ -10,6 +11,7 @@
 #include "pipeline/stats.h"
 #include "scene/build_geometry.h"
 #include "scene/load_mesh.h"
+#include "scene/paper.h"
 #include "scene/procedural_mesh.h"
 
 namespace inkline {
@@ -28,6 +30,27 @@ LoadedMesh load_scene_mesh(const SceneMesh& sm) {
   return out;
 }
 
+// When a true-scale drawing does not fit its image: what it needs, in mm; else "".
+std::string off_page_warning(const Scene& scene, const Camera& cam, const MeshGeometry& g) {
+  const glm::dmat4 vp = cam.view_projection();
+  glm::dvec2 lo(INFINITY), hi(-INFINITY);
+  for (const glm::dvec3& p : g.positions) {
+    const glm::dvec3 q = project_to_image(vp, p, cam.width, cam.height);
+    lo = glm::min(lo, glm::dvec2(q)), hi = glm::max(hi, glm::dvec2(q));
+  }
+  const double slack = tol::kPageFitSlackPx;
+  if (lo.x >= -slack && lo.y >= -slack && hi.x <= cam.width + slack && hi.y <= cam.height + slack) return "";
+  const double mm = scene.frame.mm_per_px;
+  const PageOptions& page = scene.frame.page;
+  char buf[400];
+  std::snprintf(buf, sizeof buf,
+                "at %s the drawing is %.1f × %.1f mm and the %s %.1f × %.1f mm: parts of it fall off "
+                "(a smaller scale or a larger page fits it, or --fit-page without --scale)",
+                scale_text(page.scale).c_str(), (hi.x - lo.x) * mm, (hi.y - lo.y) * mm,
+                page.name.empty() ? "image is" : "printable area is", cam.width * mm, cam.height * mm);
+  return buf;
+}
+
 }  // namespace
 
 Camera frame_sphere(const Camera& base, glm::dvec3 centre, double radius) {
@@ -36,9 +59,8 @@ Camera frame_sphere(const Camera& base, glm::dvec3 centre, double radius) {
   const double fovy = radians(cam.fovy_deg);
   const double fovx = 2.0 * std::atan(std::tan(fovy / 2.0) * cam.width / cam.height);
   const double half = std::min(fovy, fovx) / 2.0;
-  const glm::dvec3 dir = glm::normalize(Camera{}.eye - Camera{}.target);
+  const glm::dvec3 dir = glm::normalize(base.eye - base.target);
   cam.target = centre;
-  cam.up = {0.0, 0.0, 1.0};
   cam.eye = centre + dir * (radius / std::sin(half));
   cam.ortho_height = 2.0 * radius * std::max(1.0, double(cam.height) / cam.width);
   return cam;
@@ -115,6 +137,11 @@ PreparedScene prepare_scene(const Scene& scene) {
       throw InputError(scene.source, "a mesh transform makes coordinates non-finite");
 
   out.camera = scene.camera_given ? scene.camera : frame_outline(scene.camera, out.geometry);
+  if (scene.true_scale) {  // centred, not zoomed: the view's height is the scale's
+    out.camera.ortho_height = scene.camera.ortho_height;
+    if (std::string w = off_page_warning(scene, with_scene_depth_range(out.camera, out.geometry), out.geometry); !w.empty())
+      out.warnings.push_back(std::move(w));
+  }
   out.camera = with_scene_depth_range(out.camera, out.geometry);
   if (const std::string problem = camera_problem(out.camera); !problem.empty())
     throw InputError(scene.source, (scene.camera_given ? "the camera: " : "the automatic camera: ") + problem);

@@ -1,6 +1,9 @@
 #pragma once
 // From a Scene to what every frame draws from: the world-space geometry of all its meshes
 // and the camera (framing the meshes automatically when the scene gives none).
+#include <string>
+#include <vector>
+
 #include "core/camera.h"
 #include "core/mesh_geometry.h"
 #include "options/wave_options.h"
@@ -28,6 +31,9 @@ struct PreparedScene {
   size_t too_few_corners_faces = 0;  // 0, 1 or 2 corners: dropped
   size_t repeated_vertex_faces = 0;  // naming a vertex twice: dropped
   double load_ms = 0.0;
+  /// What the user should hear of but is not an error (a true scale too large for the
+  /// page), one sentence each, for stderr.
+  std::vector<std::string> warnings;
 };
 
 /// Loads every mesh (load_mesh; a procedural one is made at t = 0), applies fit and

@@ -1,5 +1,7 @@
 #include "pipeline/render_frame.h"
 
+#include <algorithm>
+
 #include "hatch/hatch_frame.h"
 #include "link/make_paths.h"
 #include "link/path_stats.h"
@@ -92,6 +94,18 @@ void add_counts(FrameStats& st, const MeshGeometry& g, const DetectedEdges& dete
   st.add_count("path_length_px.max", ps.max_length_px);
 }
 
+// The image put where it lies on the paper (--page, --scale): every stroke moved by the
+// image's offset, the paper's size given.
+void place_on_paper(Frame& frame, const PageOptions& page) {
+  frame.paper_width_mm = page.paper_width_mm;
+  frame.paper_height_mm = page.paper_height_mm;
+  frame.paper_in_inches = page.inches;
+  if (page.offset_px == glm::dvec2(0.0)) return;
+  for (Layer& l : frame.layers)
+    for (Stroke& s : l.strokes)
+      for (glm::dvec2& p : s.points) p += page.offset_px;
+}
+
 // Whether periodic strokes carry their phase from frame to frame (in a sequence).
 bool carries_phase(const FrameOptions& opt) { return opt.particles.coherence && opt.style.any_periodic(); }
 
@@ -177,7 +191,7 @@ FrameResult render_frame(const MeshGeometry& g, const Camera& cam, const FrameOp
   if (opt.hatch.enabled) {  // hatching (pen-and-ink §3): under the lines, stopping at them
     t.restart();
     const bool coherent = state.sequence && carries_hatching(opt);  // §4: the strokes list carried
-    HatchFrame h = hatch_frame(renderers, g, cam, opt.light_dir, out.frame.find(LayerKind::Lines)->strokes,
+    HatchFrame h = hatch_frame(renderers, g, cam, opt.light_dir, out.frame.strokes(LayerKind::Lines),
                                opt.hatch, coherent ? &state.hatch : nullptr);
     st.add_ms(h.ms);
     st.add_ms("hatch", t.ms());
@@ -187,6 +201,17 @@ FrameResult render_frame(const MeshGeometry& g, const Camera& cam, const FrameOp
     out.frame.add_layer(std::move(h.layer));
     if (coherent) out.state.hatch = std::move(h.strokes);
   }
+
+  // The lines as layered: one layer per mesh and kind (docs/design.md, "Layers").
+  std::vector<Layer>& layers = out.frame.layers;
+  const auto whole = std::find_if(layers.begin(), layers.end(), [](const Layer& l) { return l.kind == LayerKind::Lines; });
+  const Layer lines_whole = std::move(*whole);
+  layers.erase(whole);
+  for (Layer& l : split_lines(lines_whole, g.face_mesh.empty() ? 1u : g.face_mesh.back() + 1)) out.frame.add_layer(std::move(l));
+
+  out.frame.title = opt.page.title;
+  out.frame.description = opt.page.description;
+  if (opt.page.on_paper) place_on_paper(out.frame, opt.page);
 
   add_counts(st, g, detected, visible, linked);
   out.segments = std::move(visible.segments);

@@ -68,6 +68,11 @@ struct Scene {
   std::vector<SceneMesh> meshes;
   Camera camera;                      // its width/height are the output size [px]
   bool camera_given = false;          // false: frame the fitted meshes automatically
+  /// --view, <camera view>: a standard orthographic view (front, back, left, right, top,
+  /// bottom, iso), its axes from camera.up (resolve_page); empty: the camera as given.
+  std::string view;
+  /// --scale: the camera's ortho_height is the true scale's and framing only centres.
+  bool true_scale = false;
   /// The stages' settings: <lines>, <link>, <hatch>, <light>, <output id-scale>, and the
   /// command line's. frame.style is made from the style choices below (resolve_styles).
   FrameOptions frame;

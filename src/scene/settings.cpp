@@ -1,5 +1,8 @@
 #include "scene/settings.h"
 
+#include "scene/paper.h"
+#include "scene/resolve_page.h"
+
 // The tables. A row is built by one of the typed builders below (number, whole, boolean,
 // vec3, …) from its spelling (element, attribute, flag), its range or choices, unit and help,
 // and the field it sets, given as a generic lambda `[](auto& s) -> auto& { return s.…; }`
@@ -232,6 +235,12 @@ std::vector<Setting<Scene>> make_scene_settings() {
     s.set = [set](S& sc, const string& text, const Complain& c) { set(sc, text, c), sc.camera_given = true; };
     t.push_back(std::move(s));
   }
+  t.push_back(choice<S>({"camera", "view", "--view", kCamera}, view_names(),
+                        "a standard orthographic view of the whole scene, framed automatically: "
+                        "front looks along +y at a z-up model (axes from --up: "
+                        "docs/scene-format.md, \"Standard views\")",
+                        [](auto& s) -> auto& { return s.view; }, [](const string& w) { return w; },
+                        [](const string& w) { return w; }));
   t.push_back(number<S>({"camera", "fov", "--fov", kCamera}, Range{limits::kMinFovDeg, 180.0, false, true}, "degrees",
                         "perspective only: vertical field of view",
                         [](auto& s) -> auto& { return s.camera.fovy_deg; }));
@@ -377,6 +386,11 @@ std::vector<Setting<Scene>> make_scene_settings() {
                         "when > 0, paths are drawn as cubic Béziers within this distance of "
                         "their polyline",
                         [](auto& s) -> auto& { return s.frame.link.smooth_px; }));
+  t.push_back(boolean<S>({"link", "join-kinds", "--join-kinds", kLinking},
+                         "let a path run on from one kind of line into another (a silhouette "
+                         "into the crease it meets) as one stroke; off, each path holds one "
+                         "kind, drawn in its kind's layer and style",
+                         [](auto& s) -> auto& { return s.frame.link.join_kinds; }));
   t.push_back(boolean<S>({"", "", "--color-paths", kLinking},
                          "draw each path in its own colour, to see how segments were linked "
                          "(plain lines only; ignored with --style)",
@@ -517,6 +531,72 @@ std::vector<Setting<Scene>> make_scene_settings() {
                          [](auto& s) -> auto& { return s.output.resume; }));
 
   // <output> name and formats, <file pattern> (the command line's -o replaces them).
+  // <output page …>: the paper (docs/scene-format.md, "Paper and scale").
+  {
+    Setting<S> s = row<S>("output", "page", "--page", kOutput, SettingType::Paper, "",
+                          "draw on this paper: the files say its size (SVG in mm or in, PDF in "
+                          "points) and the drawing is fitted into it inside the margins, or drawn "
+                          "at --scale");
+    s.set = [](S& sc, const string& text, const Complain& c) {
+      const std::optional<PaperSize> p = parse_paper(text);
+      if (!p) fail(c, "expected a paper: " + join(paper_names(), ", ", ", ") + ", WxHmm or WxHin, got " + quote(text));
+      sc.frame.page.name = trim(text);
+      sc.frame.page.width_mm = p->width_mm, sc.frame.page.height_mm = p->height_mm;
+      sc.frame.page.inches = p->inches;
+    };
+    s.show = [](const S& sc) { return sc.frame.page.name; };
+    t.push_back(std::move(s));
+  }
+  t.push_back(boolean<S>({"output", "landscape", "--landscape", kOutput},
+                         "turn the paper so that its longer side is across",
+                         [](auto& s) -> auto& { return s.frame.page.landscape; }));
+  {
+    Setting<S> s = row<S>("output", "margin", "--margin", kOutput, SettingType::Length, "",
+                          "with a page: the blank border on every side of the drawing");
+    s.set = [](S& sc, const string& text, const Complain& c) {
+      const std::optional<double> v = parse_length_mm(text);
+      if (!v) fail(c, "expected a length such as 10mm, 1cm, 0.5in or 12pt, got " + quote(text));
+      sc.frame.page.margin_mm = *v;
+    };
+    s.show = [](const S& sc) { return format_number(sc.frame.page.margin_mm) + "mm"; };
+    t.push_back(std::move(s));
+  }
+  t.push_back(boolean<S>({"output", "fit-page", "--fit-page", kOutput},
+                         "with a page: fit the drawing into the printable area (the default "
+                         "with a page, unless --scale is given)",
+                         [](auto& s) -> auto& { return s.frame.page.fit_page; }));
+  t.push_back(choice<S>({"output", "units", "--units", kOutput}, unit_names(),
+                        "with --scale: what one model unit is (the mesh keeps its size: no fit)",
+                        [](auto& s) -> auto& { return s.frame.page.unit_mm; },
+                        [](const string& w) { return *parse_unit_mm(w); },
+                        [](double mm) -> string {
+                          for (const string& w : unit_names())
+                            if (*parse_unit_mm(w) == mm) return w;
+                          return "";
+                        }));
+  {
+    Setting<S> s = row<S>("output", "scale", "--scale", kOutput, SettingType::Scale, "",
+                          "draw at this true scale, paper length : model length (1:2 draws a "
+                          "100 mm part 50 mm long); needs --units and an orthographic camera "
+                          "(--view)");
+    s.set = [](S& sc, const string& text, const Complain& c) {
+      const std::optional<double> v = parse_scale(text);
+      if (!v) fail(c, "expected a scale A:B such as 1:2 (both greater than 0) or a number, got " + quote(text));
+      sc.frame.page.scale = *v;
+    };
+    s.show = [](const S& sc) { return sc.frame.page.scale > 0.0 ? scale_text(sc.frame.page.scale) : string(); };
+    t.push_back(std::move(s));
+  }
+  for (auto [attr, flag, help, field] :
+       {std::tuple{"title", "--title", "the document's title (SVG <title> and metadata, PDF Title; "
+                                       "default: the input's file name)", &PageOptions::title},
+        std::tuple{"description", "--description", "the document's description (SVG <desc> and "
+                                                   "metadata, PDF Subject)", &PageOptions::description}}) {
+    Setting<S> s = row<S>("output", attr, flag, kOutput, SettingType::Words, "", help);
+    s.set = [f = field](S& sc, const string& text, const Complain&) { sc.frame.page.*f = trim(text); };
+    s.show = [f = field](const S& sc) { return sc.frame.page.*f; };
+    t.push_back(std::move(s));
+  }
   t.push_back(boolean<S>({"", "", "--allow-outside", kOutput},
                          "let the scene file's outputs lie outside the current folder (-o may "
                          "name any path)",
@@ -871,6 +951,10 @@ std::string type_text(SettingType type, const Range& range, const std::vector<st
     case SettingType::Frames: return "`A-B` or `A`";
     case SettingType::Text: return "name";
     case SettingType::Path: return "path";
+    case SettingType::Paper: return "`A3`, `A4`, `A5`, `letter`, `tabloid`, `WxHmm` or `WxHin`";
+    case SettingType::Length: return "length (`10mm`, `1cm`, `0.5in`, `12pt`)";
+    case SettingType::Scale: return "`A:B` or number > 0";
+    case SettingType::Words: return "text";
   }
   return "";
 }
@@ -888,6 +972,10 @@ std::string value_placeholder(SettingType type, const std::string& unit) {
     case SettingType::Frames: return "A-B";
     case SettingType::Text: return "NAME";
     case SettingType::Path: return "FILE";
+    case SettingType::Paper: return "PAPER";
+    case SettingType::Length: return "LEN";
+    case SettingType::Scale: return "A:B";
+    case SettingType::Words: return "TEXT";
     case SettingType::Number: return unit == "degrees" ? "DEG" : unit == "px" ? "PX" : "X";
   }
   return "";

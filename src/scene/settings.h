@@ -33,6 +33,10 @@ enum class SettingType {
   Frames,     // "A-B" (frames A to B, inclusive) or "A", whole numbers from 0 to limits::kMaxFrameNumber
   Text,       // any text that is not blank: a name
   Path,       // a file (relative paths: see the setting's help)
+  Paper,      // a paper size: A3, A4, A5, letter, tabloid, WxHmm or WxHin
+  Length,     // a length on paper with its unit: 10mm, 1cm, 0.5in, 12pt (a bare number: mm)
+  Scale,      // a drawing scale A:B (paper : true length) or a number
+  Words,      // any text: a title
 };
 
 /// The allowed values of a Number or Whole setting.

@@ -352,6 +352,7 @@ void stylize_path(const Path& path, const Style& style, const MeshCue* cue,
   Stroke proto;
   proto.color = style.color;
   proto.kind = path.kind;
+  proto.mesh = path.mesh;
 
   if (style.mode == StrokeMode::Centerline) {
     // A constant pen: the nominal width × distance cue × the stroke's mean depth cue.

@@ -59,7 +59,7 @@ void hatch(benchmark::State& state, const std::string& part) {
   if (part == "place_steps") opt.steps = int(state.range(0));
   else opt.density = double(state.range(0)) / 100.0;
   const Camera& cam = f->scene.camera;
-  const std::vector<Stroke>& lines = f->lines.frame.find(LayerKind::Lines)->strokes;
+  const std::vector<Stroke>& lines = f->lines.frame.strokes(LayerKind::Lines);
   const glm::dvec3 light = FrameOptions{}.light_dir;
   SceneRenderers& r = *f->renderers;
   const ToneImage tone = r.tone().render(cam, light);

@@ -21,3 +21,42 @@ TEST(frame, layers_are_ordered_and_found_by_kind) {
   EXPECT_EQ(f.find(LayerKind::Lines)->mesh, Layer::kAllMeshes);
   EXPECT_EQ(f.find(LayerKind::Lines)->edges, EdgeKind::All);
 }
+
+namespace {
+Stroke line(EdgeKind kind, uint32_t mesh, double x) {
+  Stroke s;
+  s.points = {{x, 0.0}, {x, 1.0}};
+  s.kind = kind;
+  s.mesh = mesh;
+  return s;
+}
+}  // namespace
+
+TEST(frame, lines_split_into_a_layer_per_mesh_and_kind_creases_first) {
+  Layer lines = make_layer(LayerKind::Lines, "lines");
+  lines.strokes = {line(EdgeKind::Silhouette, 1, 0), line(EdgeKind::Crease, 0, 1), line(EdgeKind::Border, 1, 2),
+                   line(EdgeKind::Silhouette | EdgeKind::Crease, 0, 3), line(EdgeKind::Crease, 0, 4),
+                   line(EdgeKind::None, 0, 5)};
+  const std::vector<Layer> split = split_lines(lines, 2);
+  std::vector<std::string> names;
+  for (const Layer& l : split) names.push_back(l.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"mesh 1 crease", "mesh 2 border", "mesh 1 silhouette", "mesh 2 silhouette"}));
+  ASSERT_EQ(split[0].strokes.size(), 2u);  // in their order
+  EXPECT_EQ(split[0].strokes[0].points[0].x, 1.0);
+  EXPECT_EQ(split[0].strokes[1].points[0].x, 4.0);
+  EXPECT_EQ(split[0].edges, EdgeKind::Crease);
+  EXPECT_EQ(split[0].mesh, 0u);
+  ASSERT_EQ(split[2].strokes.size(), 2u);  // a line of several kinds goes with its primary kind, none with the outline
+  EXPECT_EQ(split[2].strokes[0].points[0].x, 3.0);
+  EXPECT_EQ(split[2].strokes[1].points[0].x, 5.0);
+  // One mesh: the layers are named after the kind alone.
+  lines.strokes = {line(EdgeKind::Silhouette, 0, 0), line(EdgeKind::Crease, 0, 1)};
+  const std::vector<Layer> one = split_lines(lines, 1);
+  ASSERT_EQ(one.size(), 2u);
+  EXPECT_EQ(one[0].name, "crease");
+  EXPECT_EQ(one[1].name, "silhouette");
+  EXPECT_TRUE(split_lines(make_layer(LayerKind::Lines, "lines"), 1).empty());
+  Frame f;
+  for (const Layer& l : split) f.add_layer(l);
+  EXPECT_EQ(f.strokes(LayerKind::Lines).size(), 6u);
+}

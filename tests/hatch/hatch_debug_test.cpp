@@ -57,7 +57,7 @@ TEST(hatch_debug, DISABLED_dump_triceratops) {
   const ShadedMesh mesh(*g, opt.tone.smooth_angle_deg);
   const ToneImage tone = ToneRenderer(mesh, opt.tone).render(cam, FrameOptions{}.light_dir);
   const DirectionImage dir = DirectionRenderer(mesh).render(cam);
-  const SilhouetteImage sil = silhouette_image(fr.frame.find(LayerKind::Lines)->strokes, cam.width, cam.height);
+  const SilhouetteImage sil = silhouette_image(fr.frame.strokes(LayerKind::Lines), cam.width, cam.height);
   HatchPlacement p = place_strokes(tone, dir, sil, opt);
   const Layer layer = final_strokes(p.strokes, sil, tone, opt);
   const ToneComparison c = compare_tone(layer.strokes, tone);

@@ -62,7 +62,7 @@ TEST(hatch_frame, sphere_strokes_do_not_cross_the_outline) {
   EXPECT_EQ(r.frame.layers[0].kind, LayerKind::Hatching);
   EXPECT_EQ(r.frame.layers[0].name, "hatching");
   EXPECT_EQ(r.frame.layers[1].kind, LayerKind::Lines);
-  EXPECT_EQ(r.frame.layers[1].name, "lines");
+  EXPECT_EQ(r.frame.layers[1].name, "silhouette");  // a layer per kind of line: the sphere has only its outline
   EXPECT_EQ(r.stats.get_count("hatch_strokes"), double(layer(r.frame, LayerKind::Hatching).strokes.size()));
   EXPECT_GE(r.stats.get_count("tone_error"), 0.0);
   EXPECT_GE(r.stats.get_ms("hatch"), 0.0);
@@ -101,7 +101,7 @@ TEST(hatch_frame, sphere_lit_from_one_side_has_more_ink_on_the_dark_side) {
   SceneRenderers renderers(g, fo);
   const ToneImage tone = renderers.tone().render(cam, light);
   FrameResult fr = test::render(g, cam);
-  const HatchFrame h = hatch_frame(renderers, g, cam, light, fr.frame.find(LayerKind::Lines)->strokes, fo.hatch);
+  const HatchFrame h = hatch_frame(renderers, g, cam, light, fr.frame.strokes(LayerKind::Lines), fo.hatch);
   // The dark half (n·l ≤ 0, tone = ambient) and four vertical bands over the lit half, from
   // the terminator (the disc's centre) to the lit limb.
   int x0 = 256, x1 = 0;
@@ -135,7 +135,7 @@ TEST(hatch_frame, lit_plane_gets_parallel_strokes_along_its_direction_field) {
   SceneRenderers renderers(g, fo);
   const DirectionImage dir = renderers.direction().render(cam);
   FrameResult fr = test::render(g, cam);
-  const HatchFrame h = hatch_frame(renderers, g, cam, {1, 1, 1}, fr.frame.find(LayerKind::Lines)->strokes, fo.hatch);
+  const HatchFrame h = hatch_frame(renderers, g, cam, {1, 1, 1}, fr.frame.strokes(LayerKind::Lines), fo.hatch);
   ASSERT_GT(h.strokes.size(), 30u);
   const double field = dir.at(100, 100);
   for (const HatchStroke& s : h.strokes) {

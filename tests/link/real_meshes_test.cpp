@@ -24,15 +24,19 @@ struct Expect {
 // coverage within 1 px both ways. Measured (docs/pipeline.md): 5.02x / 21x on triceratops,
 // 25x / (0 vs 9) on fandisk, 6.75x / 11x on armadillo; coverage <= 0.99 px, except on
 // fandisk paths -> segments 1.31 px: a path following its mesh edges through a vertex that
-// the visible runs of both edges stop 1.3 px short of (tol::kLinkVertexSlackPx).
+// the visible runs of both edges stop 1.3 px short of (tol::kLinkVertexSlackPx). The
+// linking as the paper has it, across kinds (--join-kinds; apart, the triceratops has 89
+// paths instead of 84, 4.7x).
 TEST(link_real_meshes, fewer_paths_fewer_zigzags_same_outline) {
   for (const Expect& e : {Expect{"triceratops", 1.0}, Expect{"fandisk", 1.35}, Expect{"armadillo", 1.0}}) {
     auto g = sample_geometry(e.mesh);
     if (!g) GTEST_SKIP() << "samples/meshes missing: run samples/fetch-meshes.sh";
     SCOPED_TRACE(e.mesh);
     const Camera cam = foundation_camera(*g);
-    const FrameResult hybrid = render(*g, cam);
-    FrameOptions naive_opt;
+    FrameOptions hybrid_opt;
+    hybrid_opt.link.join_kinds = true;
+    const FrameResult hybrid = render(*g, cam, hybrid_opt);
+    FrameOptions naive_opt = hybrid_opt;
     naive_opt.link.mode = LinkMode::Naive;
     const FrameResult naive = render(*g, cam, naive_opt);
     const double segs = hybrid.stats.get_count("segments");

@@ -125,8 +125,8 @@ TEST(sequence, the_state_holds_the_first_frames_cues) {
   EXPECT_EQ(first.state.first_cues->meshes[0].px_per_unit, seq.state().first_cues->meshes[0].px_per_unit);
   // The first frame is its own reference (width 1); twice as near at the last frame, the
   // lines are about sqrt(2) wider (screen scale doubled, sqrt of it).
-  for (const Stroke& st : first.frame.find(LayerKind::Lines)->strokes) EXPECT_DOUBLE_EQ(st.width, 1.0);
-  for (const Stroke& st : last.frame.find(LayerKind::Lines)->strokes) EXPECT_NEAR(st.width, std::sqrt(2.0), 0.05);
+  for (const Stroke& st : first.frame.strokes(LayerKind::Lines)) EXPECT_DOUBLE_EQ(st.width, 1.0);
+  for (const Stroke& st : last.frame.strokes(LayerKind::Lines)) EXPECT_NEAR(st.width, std::sqrt(2.0), 0.05);
 }
 
 // The sequence keeps the state each frame hands on: with randomized detection, every frame

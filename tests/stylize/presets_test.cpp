@@ -136,7 +136,7 @@ double hausdorff(const std::vector<Stroke>& a, const std::vector<Stroke>& b) {
 void check_presets(const TestScene& s, const std::string& scene_name) {
   SceneRenderers renderers(s.g, FrameOptions{});
   const FrameResult plain = render_frame(s.g, s.cam, FrameOptions{}, renderers);
-  ASSERT_FALSE(plain.frame.find(LayerKind::Lines)->strokes.empty());
+  ASSERT_FALSE(plain.frame.strokes(LayerKind::Lines).empty());
   for (const std::string& name : style_preset_names()) {
     SCOPED_TRACE(scene_name + " / " + name);
     FrameOptions opt;
@@ -144,7 +144,7 @@ void check_presets(const TestScene& s, const std::string& scene_name) {
     opt.style.styles = style_preset(name);
     const FrameResult r = render_frame(s.g, s.cam, opt, renderers);
     EXPECT_GE(r.stats.get_ms("stylize"), 0.0);
-    const auto& strokes = r.frame.find(LayerKind::Lines)->strokes;
+    const auto& strokes = r.frame.strokes(LayerKind::Lines);
     ASSERT_FALSE(strokes.empty());
     const SvgPaths c = svg_paths(r.frame, scene_name + "-" + name);
     EXPECT_EQ(c.other, 0);
@@ -154,7 +154,7 @@ void check_presets(const TestScene& s, const std::string& scene_name) {
       // --clean-outlines: every outline polygon simple (CGAL, geom::polygon_is_simple).
       opt.style.clean_outlines = true;
       const FrameResult clean = render_frame(s.g, s.cam, opt, renderers);
-      const std::vector<Stroke>& clean_strokes = clean.frame.find(LayerKind::Lines)->strokes;
+      const std::vector<Stroke>& clean_strokes = clean.frame.strokes(LayerKind::Lines);
       int not_simple = 0;
       for (const Stroke& st : clean_strokes)
         not_simple += st.paint == Paint::Fill && !geom::polygon_is_simple(st.points);
@@ -163,7 +163,7 @@ void check_presets(const TestScene& s, const std::string& scene_name) {
       EXPECT_GT(c.stroked, 0);
       EXPECT_EQ(c.filled, 0);
       const double tol = opt.style.styles.silhouette.wiggle_amplitude_px + 0.5;
-      const auto& plain_strokes = plain.frame.find(LayerKind::Lines)->strokes;
+      const auto& plain_strokes = plain.frame.strokes(LayerKind::Lines);
       EXPECT_LE(hausdorff(strokes, plain_strokes), tol);
       if (const Style& st = opt.style.styles.silhouette; st.dash_period_px > 0.0) {
         // Dashes: each path one stroke with the dash array, its phase the dash offset.

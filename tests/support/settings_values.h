@@ -48,6 +48,10 @@ std::string other_value(const Setting<T>& s) {
     case SettingType::Frames: return "3-7";
     case SettingType::Text: return "some-name";
     case SettingType::Path: return "out/some-name.svg";
+    case SettingType::Paper: return "A3";
+    case SettingType::Length: return "5mm";
+    case SettingType::Scale: return "1:4";
+    case SettingType::Words: return "Some title";
   }
   return "";
 }
