@@ -16,6 +16,7 @@
 #include "pipeline/prepare_scene.h"
 #include "pipeline/render_frame.h"
 #include "pipeline/sequence.h"
+#include "pipeline/sheet.h"
 #include "raster/gl_context.h"
 #include "raster/scene_renderers.h"
 #include "scene/load_scene.h"
@@ -90,7 +91,9 @@ struct SceneSetup {
 int render_still(const RenderArgs& args, const Scene& scene, const PreparedScene& prepared,
                  const FrameOptions& opt, SceneRenderers& renderers, const SceneSetup& setup,
                  const Timer& total) {
-  FrameResult result = render_frame(prepared.geometry, prepared.camera, opt, renderers, 1);
+  FrameResult result = prepared.sheet.empty()
+                           ? render_frame(prepared.geometry, prepared.camera, opt, renderers, 1)
+                           : render_sheet(prepared, opt, renderers, prepared.camera.width, prepared.camera.height);
 
   // Every file of the frame, and the stats, appear together or not at all.
   Timer t;
@@ -302,6 +305,8 @@ Scene make_scene(const RenderArgs& args) {
   resolve_page(scene);
   for (const auto& p : scene.output.patterns()) format_of(p);  // bad extensions fail early
   if (is_sequence(scene)) route(scene, plan_sequence(scene).frames.count());  // and bad routes
+  if (scene.sheet && is_sequence(scene))
+    throw InputError(scene.source, "'--sheet' draws one still page of views: it cannot be animated");
   return scene;
 }
 

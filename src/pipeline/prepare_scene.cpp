@@ -12,6 +12,7 @@
 #include "scene/build_geometry.h"
 #include "scene/load_mesh.h"
 #include "scene/paper.h"
+#include "scene/resolve_page.h"
 #include "scene/procedural_mesh.h"
 
 namespace inkline {
@@ -49,6 +50,31 @@ std::string off_page_warning(const Scene& scene, const Camera& cam, const MeshGe
                 scale_text(page.scale).c_str(), (hi.x - lo.x) * mm, (hi.y - lo.y) * mm,
                 page.name.empty() ? "image is" : "printable area is", cam.width * mm, cam.height * mm);
   return buf;
+}
+
+// The sheet's four views, each framed in its quarter of the image; the three orthographic
+// ones share the largest view height they need (or the true scale's), so that they are at
+// one scale and line up across the quarters.
+std::vector<SheetView> sheet_views(const Scene& scene, const MeshGeometry& g) {
+  Camera base = scene.camera;
+  base.width = std::max(1, base.width / 2), base.height = std::max(1, base.height / 2);
+  const glm::dvec2 spare = (glm::dvec2(scene.camera.width, scene.camera.height) - 2.0 * glm::dvec2(base.width, base.height)) * 0.5;
+  std::vector<SheetView> views;
+  double height = 0.0;
+  for (const SheetCell& c : sheet_cells(scene.sheet_first_angle)) {
+    SheetView v;
+    v.view = c.view;
+    v.camera = frame_outline(view_camera(base, c.view), g);
+    v.offset_px = scene.frame.page.offset_px + spare + glm::dvec2(c.column * base.width, c.row * base.height);
+    if (c.view != "iso") height = std::max(height, v.camera.ortho_height);
+    views.push_back(v);
+  }
+  if (scene.true_scale) height = base.height * scene.frame.mm_per_px / (scene.frame.page.unit_mm * scene.frame.page.scale);
+  for (SheetView& v : views) {
+    if (v.view != "iso") v.camera.ortho_height = height;
+    v.camera = with_scene_depth_range(v.camera, g);
+  }
+  return views;
 }
 
 }  // namespace
@@ -143,6 +169,7 @@ PreparedScene prepare_scene(const Scene& scene) {
       out.warnings.push_back(std::move(w));
   }
   out.camera = with_scene_depth_range(out.camera, out.geometry);
+  if (scene.sheet) out.sheet = sheet_views(scene, out.geometry);
   if (const std::string problem = camera_problem(out.camera); !problem.empty())
     throw InputError(scene.source, (scene.camera_given ? "the camera: " : "the automatic camera: ") + problem);
   out.load_ms = timer.ms();

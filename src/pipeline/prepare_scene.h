@@ -20,6 +20,14 @@ struct DeformingMesh {
   WaveOptions wave;
 };
 
+/// One view of a sheet (--sheet): its camera (a quarter of the image) and where its image
+/// lies in the whole [output px].
+struct SheetView {
+  std::string view;
+  Camera camera;
+  glm::dvec2 offset_px{0.0};
+};
+
 struct PreparedScene {
   MeshGeometry geometry;          // every mesh at rest; a deforming one at t = 0
   std::vector<DeformingMesh> deforming;
@@ -34,6 +42,8 @@ struct PreparedScene {
   /// What the user should hear of but is not an error (a true scale too large for the
   /// page), one sentence each, for stderr.
   std::vector<std::string> warnings;
+  /// --sheet: the views, in the order drawn; camera is then the whole image's (unused).
+  std::vector<SheetView> sheet;
 };
 
 /// Loads every mesh (load_mesh; a procedural one is made at t = 0), applies fit and

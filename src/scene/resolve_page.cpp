@@ -20,15 +20,16 @@ glm::dvec3 nearest_axis(glm::dvec3 v) {
   return {0.0, 0.0, v.z > 0 ? 1.0 : -1.0};
 }
 
-void apply_view(Scene& scene) {
-  Camera& cam = scene.camera;
+}  // namespace
+
+Camera view_camera(const Camera& base, const std::string& v) {
+  Camera cam = base;
   const glm::dvec3 up = glm::normalize(cam.up);
   // Right: +x made perpendicular to up (+y when up is along x); toward the front viewer: R × U.
   const glm::dvec3 x = std::abs(nearest_axis(up).x) == 1.0 ? glm::dvec3(0, 1, 0) : glm::dvec3(1, 0, 0);
   const glm::dvec3 right = glm::normalize(x - glm::dot(x, up) * up);
   const glm::dvec3 front = glm::cross(right, up);
   glm::dvec3 dir = front, cam_up = up;  // from the target towards the eye
-  const std::string& v = scene.view;
   if (v == "back") dir = -front;
   else if (v == "right") dir = right;
   else if (v == "left") dir = -right;
@@ -39,8 +40,15 @@ void apply_view(Scene& scene) {
   cam.eye = dir;
   cam.up = cam_up;
   cam.orthographic = true;
-  scene.camera_given = false;  // framed automatically, from this direction
+  return cam;
 }
+
+std::vector<SheetCell> sheet_cells(bool first_angle) {
+  if (first_angle) return {{"front", 1, 0}, {"top", 1, 1}, {"right", 0, 0}, {"iso", 0, 1}};
+  return {{"front", 0, 1}, {"top", 0, 0}, {"right", 1, 1}, {"iso", 1, 0}};
+}
+
+namespace {
 
 std::string mm_text(double mm) { return format_number(std::round(mm * 100.0) / 100.0) + " mm"; }
 
@@ -59,7 +67,16 @@ void resolve_page(Scene& scene) {
     if (const size_t dot = name.find_last_of('.'); dot != std::string::npos && dot > 0) name.resize(dot);
     page.title = name;
   }
-  if (!scene.view.empty()) apply_view(scene);
+  if (scene.sheet && !scene.view.empty())
+    throw InputError(src, "'--sheet' draws the front, top, right and iso views: give it or '--view', not both");
+  if (!scene.view.empty()) {
+    scene.camera = view_camera(scene.camera, scene.view);
+    scene.camera_given = false;  // framed automatically, from this direction
+  }
+  if (scene.sheet) {
+    scene.camera = view_camera(scene.camera, "front");  // orthographic, like the sheet's views
+    scene.camera_given = false;
+  }
 
   const bool has_page = !page.name.empty(), has_scale = page.scale > 0.0;
   if (page.unit_mm > 0.0 && !has_scale)

@@ -11,6 +11,21 @@ namespace inkline {
 /// The standard views --view names: front, back, left, right, top, bottom, iso.
 const std::vector<std::string>& view_names();
 
+/// The camera of a standard view (view_names()) from base's up, as --view makes it:
+/// orthographic, looking at the origin from a unit distance (framing moves it).
+Camera view_camera(const Camera& base, const std::string& view);
+
+/// The views of a sheet and where each lies on it, in the order drawn: which of the page's
+/// four quarters (column, row from the top-left) each takes, in first- or third-angle
+/// projection (ISO 128-30): first-angle puts the top view below the front view and the right
+/// view to its left; third-angle puts them above and to the right. The iso view takes the
+/// quarter left over.
+struct SheetCell {
+  std::string view;
+  int column = 0, row = 0;
+};
+std::vector<SheetCell> sheet_cells(bool first_angle);
+
 /// Resolves scene.view and scene.frame.page in place:
 /// - a view sets the camera's eye direction and up from the axes of camera.up (up U, right R
 ///   = +x, or +y when U is along x; the front view looks at the model from R × U), makes it

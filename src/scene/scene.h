@@ -73,6 +73,10 @@ struct Scene {
   std::string view;
   /// --scale: the camera's ortho_height is the true scale's and framing only centres.
   bool true_scale = false;
+  /// --sheet: the front, top, right and iso views on one page, laid out in first-angle
+  /// (sheet_first_angle) or third-angle projection (docs/scene-format.md, "Standard views").
+  bool sheet = false;
+  bool sheet_first_angle = true;
   /// The stages' settings: <lines>, <link>, <hatch>, <light>, <output id-scale>, and the
   /// command line's. frame.style is made from the style choices below (resolve_styles).
   FrameOptions frame;

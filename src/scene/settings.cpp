@@ -587,6 +587,16 @@ std::vector<Setting<Scene>> make_scene_settings() {
     s.show = [](const S& sc) { return sc.frame.page.scale > 0.0 ? scale_text(sc.frame.page.scale) : string(); };
     t.push_back(std::move(s));
   }
+  t.push_back(boolean<S>({"output", "sheet", "--sheet", kOutput},
+                         "lay the front, top, right and iso views out on one page, the three "
+                         "orthographic ones at one scale and aligned (--sheet-angle)",
+                         [](auto& s) -> auto& { return s.sheet; }));
+  t.push_back(choice<S>({"output", "sheet-angle", "--sheet-angle", kOutput}, {"first", "third"},
+                        "--sheet: first-angle projection (ISO, Europe: the top view below the "
+                        "front, the right view left of it) or third-angle (US: above, right of it)",
+                        [](auto& s) -> auto& { return s.sheet_first_angle; },
+                        [](const string& w) { return w == "first"; },
+                        [](bool first) { return first ? "first" : "third"; }));
   for (auto [attr, flag, help, field] :
        {std::tuple{"title", "--title", "the document's title (SVG <title> and metadata, PDF Title; "
                                        "default: the input's file name)", &PageOptions::title},

@@ -345,3 +345,60 @@ TEST(print, bad_paper_options_exit_2_with_one_line_and_write_nothing) {
     EXPECT_FALSE(fs::exists(dir + "/bad.svg"));
   }
 }
+
+namespace {
+// The bounding box of the paths in each layer whose id starts with prefix.
+Box layer_box(const std::string& file, const std::string& prefix) {
+  pugi::xml_document doc;
+  EXPECT_TRUE(doc.load_file(file.c_str()));
+  Box b;
+  for (pugi::xml_node g : doc.child("svg").children("g")) {
+    if (std::string(g.attribute("id").value()).rfind(prefix, 0) != 0) continue;
+    for (pugi::xml_node p : g.children("path")) {
+      const std::vector<double> v = inkline::test::svg_numbers(p.attribute("d").value());
+      for (size_t i = 0; i + 1 < v.size(); i += 2) b.lo = glm::min(b.lo, {v[i], v[i + 1]}), b.hi = glm::max(b.hi, {v[i], v[i + 1]});
+    }
+  }
+  return b;
+}
+}  // namespace
+
+TEST(print, a_sheet_lays_out_four_views_aligned_in_first_or_third_angle) {
+  const std::string dir = fresh_dir("print-sheet");
+  const std::string box = write_cube(dir, 1.0, 2.0, 3.0);
+  for (const char* angle : {"first", "third"}) {
+    SCOPED_TRACE(angle);
+    const auto r = run_inkline("render '" + box + "' --sheet --sheet-angle " + angle + " --page A4 --landscape -o s.svg", dir);
+    ASSERT_EQ(r.code, 0) << r.output;
+    const std::string f = dir + "/s.svg";
+    const Box front = layer_box(f, "front-"), top = layer_box(f, "top-"), right = layer_box(f, "right-"), iso = layer_box(f, "iso-");
+    for (const Box* b : {&front, &top, &right, &iso}) ASSERT_TRUE(std::isfinite(b->lo.x));
+    // One scale: the front is 1 × 3, the top 1 × 2, the right 2 × 3 (z up), and they line up.
+    EXPECT_NEAR(front.size().x / front.size().y, 1.0 / 3.0, 0.01);
+    EXPECT_NEAR(top.size().y / front.size().x, 2.0, 0.01);
+    EXPECT_NEAR(right.size().x / front.size().x, 2.0, 0.01);
+    EXPECT_NEAR(top.lo.x, front.lo.x, 0.01);
+    EXPECT_NEAR(top.hi.x, front.hi.x, 0.01);
+    EXPECT_NEAR(right.lo.y, front.lo.y, 0.01);
+    EXPECT_NEAR(right.hi.y, front.hi.y, 0.01);
+    if (std::string(angle) == "first") {
+      EXPECT_GT(top.lo.y, front.hi.y) << "first angle: the top view below the front";
+      EXPECT_LT(right.hi.x, front.lo.x) << "and the right view to its left";
+      EXPECT_LT(iso.hi.x, front.lo.x);
+      EXPECT_GT(iso.lo.y, front.hi.y);
+    } else {
+      EXPECT_LT(top.hi.y, front.lo.y) << "third angle: the top view above the front";
+      EXPECT_GT(right.lo.x, front.hi.x) << "and the right view to its right";
+      EXPECT_GT(iso.lo.x, front.hi.x);
+      EXPECT_LT(iso.hi.y, front.lo.y);
+    }
+  }
+  const auto bad = run_inkline("render '" + box + "' --sheet --view top -o bad.svg", dir);
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.output.find("'--sheet' draws the front, top, right and iso views"), std::string::npos) << bad.output;
+  const auto anim = run_inkline("render '" + box + "' --sheet --frames 1-3 --turntable 10 -o bad-####.svg", dir);
+  EXPECT_EQ(anim.code, 2);
+  EXPECT_NE(anim.output.find("cannot be animated"), std::string::npos) << anim.output;
+  EXPECT_FALSE(fs::exists(dir + "/bad.svg"));
+  EXPECT_FALSE(fs::exists(dir + "/bad-0001.svg"));
+}
