@@ -174,6 +174,8 @@ class SvgWriter final : public Writer {
     for (const char* name : {"title", "desc", "metadata"})
       while (pugi::xml_node c = root.child(name)) {
         if (!started_) {
+          if (pugi::xml_node type = c.select_node("//dc:type").node())  // it plays: a moving image
+            type.attribute("rdf:resource") = "http://purl.org/dc/dcmitype/MovingImage";
           StringWriter w;
           c.print(w, "", pugi::format_raw | pugi::format_no_declaration);
           out_.write(w.text + "\n");
