@@ -218,6 +218,20 @@ constexpr double kParallelSine = 1e-9;  // [1]
 constexpr double kSimilarityRel = 1e-12;  // [1]
 
 // ---------------------------------------------------------------------------------------
+// Plotter mode (src/plot/).
+
+/// Cubic strokes (hatching, smoothed and wiggled lines) are flattened to polylines until each
+/// chord is within this of its piece of curve: a quarter of a typical plotter's 0.025 mm step
+/// at 96 px per inch, so the flattening never shows, and far inside `inkline diff --tol 0.5`.
+constexpr double kPlotFlattenPx = 0.02;  // [output px]
+/// A Bézier piece is halved at most this many times when flattened (each halving cuts the
+/// chord error about fourfold: 20 levels reach kPlotFlattenPx from 10^10 px); it bounds the loop.
+constexpr int kPlotMaxFlattenDepth = 20;  // [levels]
+/// An improvement move of the path order (2-opt, Or-opt) is made only when it shortens the
+/// pen-up travel by more than this, so that rounding never makes moves cycle.
+constexpr double kPlotMinGainPx = 1e-9;  // [output px]
+
+// ---------------------------------------------------------------------------------------
 // inkline diff.
 
 /// `inkline diff --tol 0` asks for the same geometry: points match when within this of the

@@ -10,6 +10,7 @@
 #include "options/hatch_options.h"
 #include "options/link_options.h"
 #include "options/particle_options.h"
+#include "options/plot_options.h"
 #include "options/style.h"
 #include "options/visibility_options.h"
 
@@ -40,6 +41,8 @@ struct FrameOptions {
   /// World direction towards the infinite light of the tone image: the viewer's upper left
   /// seen from the default eye (2.5, −2.5, 1.8). Need not be unit length; never zero.
   glm::dvec3 light_dir{-1.0, -2.0, 2.0};
+  /// Plotter mode (--plotter): the finished frame re-laid for a pen plotter (src/plot/).
+  PlotOptions plot;
 };
 
 }  // namespace inkline

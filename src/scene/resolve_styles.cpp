@@ -56,6 +56,7 @@ StyleOptions resolve_styles(const Scene& scene) {
 FrameOptions frame_options(const Scene& scene) {
   FrameOptions opt = scene.frame;
   opt.style = resolve_styles(scene);
+  if (opt.plot.enabled) plotter_styles(opt.style, opt.hatch);  // centerlines, opaque
   return opt;
 }
 
