@@ -4,6 +4,7 @@
 #include "link/make_paths.h"
 #include "link/path_stats.h"
 #include "particles/particle_paths.h"
+#include "plot/plot_frame.h"
 #include "silhouette/detect_edges.h"
 #include "stylize/style_frame.h"
 #include "stylize/stylize_paths.h"
@@ -90,6 +91,23 @@ void add_counts(FrameStats& st, const MeshGeometry& g, const DetectedEdges& dete
   st.add_count("zigzags", double(ps.zigzags));
   st.add_count("path_length_px.median", ps.median_length_px);
   st.add_count("path_length_px.max", ps.max_length_px);
+}
+
+void add_plot_counts(FrameStats& st, const PlotCounts& c) {
+  st.add_count("plot.pen_down_mm", c.pen_down_mm);
+  st.add_count("plot.pen_up_mm", c.pen_up_mm);
+  st.add_count("plot.paths", double(c.paths));
+  st.add_count("plot.pen_up_mm_before", c.pen_up_mm_before);
+  st.add_count("plot.pen_up_mm_greedy", c.pen_up_mm_greedy);
+  st.add_count("plot.paths_before", double(c.paths_before));
+  st.add_count("plot.strokes", double(c.strokes));
+  st.add_count("plot.pens", double(c.pens));
+  st.add_count("plot.joins", double(c.joins));
+  st.add_count("plot.overlap_pieces", double(c.overlap_pieces));
+  st.add_count("plot.overlap_mm", c.overlap_mm);
+  st.add_count("plot.dashes", double(c.dashes));
+  st.add_count("plot.fills_outlined", double(c.fills_outlined));
+  st.add_count("plot.passes", double(c.passes));
 }
 
 // Whether periodic strokes carry their phase from frame to frame (in a sequence).
@@ -189,6 +207,14 @@ FrameResult render_frame(const MeshGeometry& g, const Camera& cam, const FrameOp
   }
 
   add_counts(st, g, detected, visible, linked);
+  if (opt.plot.enabled) {  // plotter mode: the finished frame re-laid for a pen plotter
+    t.restart();
+    PlotFrame plotted = plot_frame(out.frame, opt.plot);
+    st.add_ms(plotted.ms);
+    st.add_ms("plot", t.ms());
+    add_plot_counts(st, plotted.counts);
+    out.frame = std::move(plotted.frame);
+  }
   out.segments = std::move(visible.segments);
   out.paths = std::move(linked.paths);
   return out;

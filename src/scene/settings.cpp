@@ -516,6 +516,18 @@ std::vector<Setting<Scene>> make_scene_settings() {
                          "written whole, so one that exists is complete)",
                          [](auto& s) -> auto& { return s.output.resume; }));
 
+  // Plotter mode (src/plot/).
+  t.push_back(boolean<S>({"output", "plotter", "--plotter", kOutput},
+                         "re-lay the drawing for a pen plotter: centerlines only (outline styles "
+                         "fall back to theirs), no fills, no opacity, collinear overlaps drawn "
+                         "once, paths joined end to end and ordered for least pen-up travel, one "
+                         "layer per pen (docs/pipeline.md, \"Plotter mode\")",
+                         [](auto& s) -> auto& { return s.frame.plot.enabled; }));
+  t.push_back(number<S>({"output", "plotter-join", "--plotter-join", kOutput}, Range{0.0, 10.0}, "mm",
+                        "--plotter: path ends at most this far apart on paper are joined into one "
+                        "pen-down path",
+                        [](auto& s) -> auto& { return s.frame.plot.join_mm; }));
+
   // <output> name and formats, <file pattern> (the command line's -o replaces them).
   t.push_back(boolean<S>({"", "", "--allow-outside", kOutput},
                          "let the scene file's outputs lie outside the current folder (-o may "
