@@ -97,7 +97,7 @@ TEST_P(PlotterMesh, beats_vpype_and_loses_nothing) {
 
 INSTANTIATE_TEST_SUITE_P(plotter, PlotterMesh,
                          testing::Values(std::pair{"fandisk.off", ""}, std::pair{"armadillo.off", ""},
-                                         std::pair{"fandisk.off", "--hatch"}),
+                                         std::pair{"fandisk.off", "--hatch"}, std::pair{"armadillo.off", "--hatch"}),
                          [](const auto& i) {
                            std::string n = i.param.first;
                            n = n.substr(0, n.find('.'));
