@@ -13,7 +13,7 @@ struct PlotOptions {
   /// Path ends at most this far apart on paper are joined into one pen-down path (the gap
   /// drawn straight). vpype's linemerge default [mm]; converted with Frame::mm_per_px.
   double join_mm = 0.05;
-  /// Improvement of the greedy order (2-opt with run reversal, Or-opt moves of one path,
+  /// Improvement of the greedy order (2-opt with run reversal, Or-opt moves of runs of 1–3 paths,
   /// over neighbour lists): each path is looked at at most about this many times (the
   /// search looks at most improve_passes × paths times; it ends sooner once no move gains).
   int improve_passes = 50;

@@ -12,6 +12,9 @@ namespace {
 
 double dist(glm::dvec2 a, glm::dvec2 b) { return distance(a, b); }
 
+// Or-opt moves runs of up to this many consecutive paths.
+constexpr size_t kOrOptRun = 3;
+
 // The ends of the paths (end e = 2 × path + 0 for the first point, + 1 for the last) in a
 // grid, for nearest-end searches; ends can be taken out (a path once drawn).
 class EndGrid {
@@ -136,24 +139,29 @@ struct Tour {
     index(i, j);
   }
 
-  // Or-opt: the change of length when the path at k is moved to follow position m (m = -1:
-  // first; m != k, k - 1), entered by its end `entry`.
-  double move_delta(size_t k, int64_t m, uint32_t entry) const {
+  // Or-opt: the change of length when the run of paths at k .. k + len - 1 is moved to follow
+  // position m (m = -1: first; m outside k - 1 .. k + len - 1), reversed or not.
+  double move_delta(size_t k, size_t len, int64_t m, bool reversed) const {
+    const size_t last = k + len - 1;
     const glm::dvec2 E = exit_before(k);
     double d = -dist(E, s(k));
-    if (k + 1 < n()) d += dist(E, s(k + 1)) - dist(e(k), s(k + 1));
+    if (last + 1 < n()) d += dist(E, s(last + 1)) - dist(e(last), s(last + 1));
     const glm::dvec2 A = m < 0 ? home : e(size_t(m));
-    size_t succ = size_t(m + 1);
-    if (succ == k) ++succ;
-    d += dist(A, pt[entry]);
-    if (succ < n()) d += dist(pt[entry ^ 1u], s(succ)) - dist(A, s(succ));
+    const size_t succ = size_t(m + 1);
+    d += dist(A, reversed ? e(last) : s(k));
+    if (succ < n()) d += dist(reversed ? s(k) : e(last), s(succ)) - dist(A, s(succ));
     return d;
   }
-  void move(size_t k, int64_t m, uint32_t entry) {
-    at.erase(at.begin() + ptrdiff_t(k));
-    const size_t to = size_t(m < int64_t(k) ? m + 1 : m);  // m's slot after the erase, plus one
-    at.insert(at.begin() + ptrdiff_t(to), entry);
-    index(std::min(k, to), std::max(k, to));
+  void move(size_t k, size_t len, int64_t m, bool reversed) {
+    std::vector<uint32_t> run(at.begin() + ptrdiff_t(k), at.begin() + ptrdiff_t(k + len));
+    if (reversed) {
+      std::reverse(run.begin(), run.end());
+      for (uint32_t& x : run) x ^= 1u;
+    }
+    at.erase(at.begin() + ptrdiff_t(k), at.begin() + ptrdiff_t(k + len));
+    const size_t to = m < int64_t(k) ? size_t(m + 1) : size_t(m) + 1 - len;  // the run's first slot
+    at.insert(at.begin() + ptrdiff_t(to), run.begin(), run.end());
+    index(std::min(k, to), std::max(k, to) + len - 1);
   }
 };
 
@@ -255,33 +263,31 @@ Ordered order_paths(const std::vector<Polyline>& paths_in, glm::dvec2 home, cons
         if (q <= p && tour.at[q] == c) consider(q, p);
       }
     consider(p, p);  // p turned round
-    // Or-opt: p moved to follow another path, either way round.
+    // Or-opt: the run of 1 to kOrOptRun paths from p moved to follow another path, either way round.
     double best_move = -tol::kPlotMinGainPx;
     int64_t bm = 0;
-    uint32_t bentry = 0;
-    auto consider_move = [&](int64_t m) {
-      if (m == int64_t(p) || m == int64_t(p) - 1 || m < -1 || m >= int64_t(n)) return;
-      for (uint32_t entry : {2 * path, 2 * path + 1}) {
-        const double d = tour.move_delta(p, m, entry);
-        if (d < best_move) best_move = d, bm = m, bentry = entry;
-      }
-    };
-    for (uint32_t end : {2 * path, 2 * path + 1})
-      for (uint32_t c : near[end]) {
-        const int64_t q = tour.pos[c / 2];
-        if (tour.at[size_t(q)] == (c ^ 1u)) {
-          consider_move(q);  // c is q's exit: follow q
-        } else {             // c is q's entry: precede q
-          int64_t m = q - 1;
-          if (m == int64_t(p)) --m;
-          consider_move(m);
+    size_t blen = 1;
+    bool brev = false;
+    for (size_t len = 1; len <= kOrOptRun && p + len <= n; ++len) {
+      const size_t last = p + len - 1;
+      auto consider_move = [&](int64_t m) {
+        if ((m >= int64_t(p) - 1 && m <= int64_t(last)) || m < -1 || m >= int64_t(n)) return;
+        for (bool rev : {false, true}) {
+          const double d = tour.move_delta(p, len, m, rev);
+          if (d < best_move) best_move = d, bm = m, blen = len, brev = rev;
         }
-      }
+      };
+      for (uint32_t end : {tour.at[p], tour.at[last] ^ 1u})
+        for (uint32_t c : near[end]) {
+          const int64_t q = tour.pos[c / 2];
+          consider_move(tour.at[size_t(q)] == (c ^ 1u) ? q : q - 1);  // follow q, or precede it
+        }
+    }
     if (best_move < best && best_move < -tol::kPlotMinGainPx) {
-      const int64_t to = bm < int64_t(p) ? bm + 1 : bm;  // p's position after the move
-      tour.move(p, bm, bentry);
+      const int64_t to = bm < int64_t(p) ? bm + 1 : bm + 1 - int64_t(blen);  // the run's first slot after
+      tour.move(p, blen, bm, brev);
       ++moves;
-      for (int64_t k : {int64_t(p) - 1, int64_t(p), to - 1, to, to + 1}) wake(k);
+      for (int64_t k : {int64_t(p) - 1, int64_t(p), to - 1, to, to + int64_t(blen) - 1, to + int64_t(blen)}) wake(k);
     } else if (best < -tol::kPlotMinGainPx) {
       tour.two_opt(bi, bj);
       ++moves;

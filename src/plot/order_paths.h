@@ -27,8 +27,8 @@ double pen_up_px(const std::vector<Polyline>& paths, glm::dvec2 home);
 /// Orders the paths: greedy nearest neighbour from `home` (the next path is the one with an
 /// end nearest the pen, entered at that end; ties to the lower end index, 2 × path + 0 for
 /// the first point, 1 for the last), found with a grid of the ends; then 2-opt (a run of
-/// paths reversed, each path in it turned round) and Or-opt (one path moved elsewhere,
-/// either way round) moves that make one of the new edges from a path end to one of its
+/// paths reversed, each path in it turned round) and Or-opt (a run of one to three paths
+/// moved elsewhere, either way round) moves that make one of the new edges from a path end to one of its
 /// `neighbours` nearest ends. Paths are looked at from a queue (don't-look bits): first
 /// every path in order, then those at the edges a move changed; at each the best move that
 /// gains more than tol::kPlotMinGainPx is made. Deterministic; the result is never longer
