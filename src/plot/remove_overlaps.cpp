@@ -62,12 +62,12 @@ Overlaps remove_overlaps(const std::vector<Polyline>& paths) {
   Overlaps out;
   // Every segment of positive length, in order.
   std::vector<Seg> segs;
+  std::vector<double> lengths;
   glm::dvec2 lo(INFINITY), hi(-INFINITY);
-  double total = 0.0;
   for (const Polyline& p : paths)
     for (size_t i = 0; i < p.size(); ++i) {
       lo = glm::min(lo, p[i]), hi = glm::max(hi, p[i]);
-      if (i > 0 && p[i] != p[i - 1]) segs.push_back({p[i - 1], p[i]}), total += distance(p[i], p[i - 1]);
+      if (i > 0 && p[i] != p[i - 1]) segs.push_back({p[i - 1], p[i]}), lengths.push_back(distance(p[i], p[i - 1]));
     }
   if (segs.empty()) {
     out.paths = paths;
@@ -80,8 +80,11 @@ Overlaps remove_overlaps(const std::vector<Polyline>& paths) {
   // neighbouring cell at a corner). Pieces overlapping collinearly share a point, so share
   // a cell. What is kept of a segment is a part of it, so only originals that overlap can
   // have kept pieces that do.
-  const double mean = total / double(segs.size());
-  const GridFrame grid = GridFrame::over(lo, hi, std::isfinite(mean) && mean > 0.0 ? 2.0 * mean : 1.0);
+  // Cells two median segment lengths wide: a few long segments cannot crowd the short ones
+  // into few cells (their pairs are tested cell by cell).
+  std::nth_element(lengths.begin(), lengths.begin() + ptrdiff_t(lengths.size() / 2), lengths.end());
+  const double median = lengths[lengths.size() / 2];
+  const GridFrame grid = GridFrame::over(lo, hi, std::isfinite(median) && median > 0.0 ? 2.0 * median : 1.0);
   std::vector<std::pair<int64_t, uint32_t>> in_cell;
   for (uint32_t id = 0; id < segs.size(); ++id) {
     const Seg& s = segs[id];

@@ -18,7 +18,7 @@ struct Overlaps {
 /// length, decided exactly (geom::segments_overlap_collinearly). What is left of a segment is
 /// bounded by its own and the earlier segments' endpoints, so no coordinate is computed and
 /// what is kept never overlaps collinearly either. Candidates are the pairs of segments that
-/// share a cell of a grid about two mean segment lengths wide, not all pairs.
+/// share a cell of a grid about two median segment lengths wide, not all pairs.
 /// A path is cut where a piece is taken out of its middle. A path of one repeated point (a
 /// dot) is kept as it is.
 Overlaps remove_overlaps(const std::vector<Polyline>& paths);

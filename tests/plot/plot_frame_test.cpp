@@ -114,6 +114,20 @@ TEST(plot, no_overlap_is_left_among_many_random_collinear_pieces) {
   EXPECT_EQ(o.paths, plot::remove_overlaps(paths).paths);  // deterministic
 }
 
+TEST(plot, a_few_long_segments_do_not_crowd_the_grid) {
+  // 20 000 short random pieces, each drawn twice, and long lines across them all: the cells
+  // follow the short pieces, and every duplicate is still found.
+  std::vector<Polyline> paths = random_segments(5, 20000, 1000.0, 1.0);
+  const size_t n = paths.size();
+  for (size_t i = 0; i < n; ++i) paths.push_back(paths[i]);
+  for (int k = 0; k < 4; ++k) paths.push_back({{0.0, 250.0 * k}, {1e6, 250.0 * k + 3}});
+  const auto t0 = std::chrono::steady_clock::now();
+  const plot::Overlaps o = plot::remove_overlaps(paths);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
+  EXPECT_EQ(o.pieces, n);
+  EXPECT_EQ(o.paths.size(), n + 4);
+}
+
 // ----- joins ------------------------------------------------------------------------------
 
 TEST(plot, paths_are_joined_end_to_end_reversing_where_needed) {
