@@ -93,23 +93,6 @@ void add_counts(FrameStats& st, const MeshGeometry& g, const DetectedEdges& dete
   st.add_count("path_length_px.max", ps.max_length_px);
 }
 
-void add_plot_counts(FrameStats& st, const PlotCounts& c) {
-  st.add_count("plot.pen_down_mm", c.pen_down_mm);
-  st.add_count("plot.pen_up_mm", c.pen_up_mm);
-  st.add_count("plot.paths", double(c.paths));
-  st.add_count("plot.pen_up_mm_before", c.pen_up_mm_before);
-  st.add_count("plot.pen_up_mm_greedy", c.pen_up_mm_greedy);
-  st.add_count("plot.paths_before", double(c.paths_before));
-  st.add_count("plot.strokes", double(c.strokes));
-  st.add_count("plot.pens", double(c.pens));
-  st.add_count("plot.joins", double(c.joins));
-  st.add_count("plot.overlap_pieces", double(c.overlap_pieces));
-  st.add_count("plot.overlap_mm", c.overlap_mm);
-  st.add_count("plot.dashes", double(c.dashes));
-  st.add_count("plot.fills_outlined", double(c.fills_outlined));
-  st.add_count("plot.passes", double(c.passes));
-}
-
 // Whether periodic strokes carry their phase from frame to frame (in a sequence).
 bool carries_phase(const FrameOptions& opt) { return opt.particles.coherence && opt.style.any_periodic(); }
 
@@ -212,7 +195,7 @@ FrameResult render_frame(const MeshGeometry& g, const Camera& cam, const FrameOp
     PlotFrame plotted = plot_frame(out.frame, opt.plot);
     st.add_ms(plotted.ms);
     st.add_ms("plot", t.ms());
-    add_plot_counts(st, plotted.counts);
+    for (const auto& [key, v] : plot_count_list(plotted.counts)) st.add_count("plot." + key, v);
     out.frame = std::move(plotted.frame);
   }
   out.segments = std::move(visible.segments);

@@ -8,6 +8,23 @@
 
 namespace inkline {
 
+std::vector<std::pair<std::string, double>> plot_count_list(const PlotCounts& c) {
+  return {{"pen_down_mm", c.pen_down_mm},
+          {"pen_up_mm", c.pen_up_mm},
+          {"paths", double(c.paths)},
+          {"pen_up_mm_before", c.pen_up_mm_before},
+          {"pen_up_mm_greedy", c.pen_up_mm_greedy},
+          {"paths_before", double(c.paths_before)},
+          {"strokes", double(c.strokes)},
+          {"pens", double(c.pens)},
+          {"joins", double(c.joins)},
+          {"overlap_pieces", double(c.overlap_pieces)},
+          {"overlap_mm", c.overlap_mm},
+          {"dashes", double(c.dashes)},
+          {"fills_outlined", double(c.fills_outlined)},
+          {"passes", double(c.passes)}};
+}
+
 PlotFrame plot_frame(const Frame& frame, const PlotOptions& opt) {
   PlotFrame out;
   PlotCounts& c = out.counts;

@@ -2,6 +2,9 @@
 // Plotter mode (--plotter): a finished frame re-laid for a pen plotter (docs/pipeline.md,
 // "Plotter mode"). Entry of the src/plot/ stage.
 #include <cstddef>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "core/frame.h"
 #include "core/stage_times.h"
@@ -28,6 +31,11 @@ struct PlotCounts {
   size_t dashes = 0;              // pen-down pieces cut from dashed strokes
   int passes = 0;                 // improvement passes run, over every pen
 };
+
+/// The counts by name, in this order: pen_down_mm, pen_up_mm, paths (the three), then
+/// pen_up_mm_before, pen_up_mm_greedy, paths_before, strokes, pens, joins, overlap_pieces,
+/// overlap_mm, dashes, fills_outlined, passes (--stats puts them under counts.plot).
+std::vector<std::pair<std::string, double>> plot_count_list(const PlotCounts& c);
 
 struct PlotFrame {
   Frame frame;  // one Lines or Hatching layer per pen, named "pen-1", "pen-2", …

@@ -247,6 +247,11 @@ TEST(plot, one_layer_per_pen_opaque_and_in_the_order_first_drawn) {
   // pen-up: 0 for the hatching (home is its start); 10 to pen 2; 30 to pen 3.
   EXPECT_DOUBLE_EQ(p.counts.pen_up_mm, 40.0 * f.mm_per_px);
   EXPECT_NEAR(p.counts.pen_down_mm, (std::sqrt(50.0) + 30.0) * f.mm_per_px, 1e-12);
+  const auto named = plot_count_list(p.counts);  // the three first, for counts.plot
+  ASSERT_GE(named.size(), 3u);
+  EXPECT_EQ(named[0], (std::pair<std::string, double>{"pen_down_mm", p.counts.pen_down_mm}));
+  EXPECT_EQ(named[1], (std::pair<std::string, double>{"pen_up_mm", p.counts.pen_up_mm}));
+  EXPECT_EQ(named[2], (std::pair<std::string, double>{"paths", 3.0}));
 }
 
 TEST(plot, curves_dashes_and_fills_become_pen_down_polylines) {
