@@ -6,6 +6,7 @@
 #include "link/make_paths.h"
 #include "link/path_stats.h"
 #include "particles/particle_paths.h"
+#include "plot/plot_frame.h"
 #include "silhouette/detect_edges.h"
 #include "stylize/style_frame.h"
 #include "stylize/stylize_paths.h"
@@ -214,6 +215,14 @@ FrameResult render_frame(const MeshGeometry& g, const Camera& cam, const FrameOp
   if (opt.page.on_paper) place_on_paper(out.frame, opt.page);
 
   add_counts(st, g, detected, visible, linked);
+  if (opt.plot.enabled) {  // plotter mode: the finished frame re-laid for a pen plotter
+    t.restart();
+    PlotFrame plotted = plot_frame(out.frame, opt.plot);
+    st.add_ms(plotted.ms);
+    st.add_ms("plot", t.ms());
+    for (const auto& [key, v] : plot_count_list(plotted.counts)) st.add_count("plot." + key, v);
+    out.frame = std::move(plotted.frame);
+  }
   out.segments = std::move(visible.segments);
   out.paths = std::move(linked.paths);
   return out;
