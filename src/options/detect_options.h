@@ -21,6 +21,10 @@ struct DetectOptions {
   /// Random: the share of all edges tested at random each frame, besides last frame's
   /// silhouettes and the edges the contour walk reaches [1, in [0, 1]].
   double random_fraction = 0.25;
+  /// Also draw the occluded parts of the feature lines, dashed, in a layer of their own
+  /// (--hidden): detect_edges then also returns the sharp edges between two back faces
+  /// (DetectedEdges::sharp), whose occluded parts are hidden lines too.
+  bool hidden = false;
 };
 
 }  // namespace inkline

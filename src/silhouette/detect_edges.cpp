@@ -134,6 +134,33 @@ DetectedEdges randomized(const MeshGeometry& g, const EdgeIndex& x, const Camera
   return search.result(opt.kinds);
 }
 
+// The sharp edges between two back faces (DetectedEdges::sharp), by index.
+std::vector<FeatureEdge> back_sharp_edges(const MeshGeometry& g, const Camera& cam, double crease_cos) {
+  std::vector<uint8_t> front(g.n_faces(), 2);  // 2: not known yet
+  auto is_front = [&](uint32_t f) {
+    if (front[f] == 2) front[f] = is_front_facing(cam, g.face_normals[f], g.positions[g.faces[f][0]]) ? 1 : 0;
+    return front[f] == 1;
+  };
+  std::vector<FeatureEdge> out;
+  for (size_t i = 0; i < g.n_edges(); ++i) {
+    const MeshEdge& e = g.edges[i];
+    if (e.f1 == MeshEdge::kNoFace || !(e.normal_cos < crease_cos)) continue;
+    if (!is_front(e.f0) && !is_front(e.f1)) out.push_back({uint32_t(i), EdgeKind::Crease});
+  }
+  return out;
+}
+
+DetectedEdges detect(const MeshGeometry& g, const Camera& cam, const DetectOptions& opt,
+                     const std::vector<uint32_t>& previous_silhouette, uint64_t seed, double crease_cos) {
+  if (opt.method != DetectMethod::Random || previous_silhouette.empty())
+    return brute_force(g, cam, opt, crease_cos);
+  if (has_edge_index(g))
+    return randomized(g, g.edge_index, cam, opt, crease_cos, previous_silhouette, seed);
+  const EdgeIndex x = make_edge_index(g);  // geometry built by hand
+  if (x.by_sharpness.size() != g.n_edges()) return brute_force(g, cam, opt, crease_cos);
+  return randomized(g, x, cam, opt, crease_cos, previous_silhouette, seed);
+}
+
 }  // namespace
 
 uint64_t detect_seed(int frame_number) {
@@ -143,13 +170,9 @@ uint64_t detect_seed(int frame_number) {
 DetectedEdges detect_edges(const MeshGeometry& g, const Camera& cam, const DetectOptions& opt,
                            const std::vector<uint32_t>& previous_silhouette, uint64_t seed) {
   const double crease_cos = std::cos(radians(opt.crease_angle_deg));
-  if (opt.method != DetectMethod::Random || previous_silhouette.empty())
-    return brute_force(g, cam, opt, crease_cos);
-  if (has_edge_index(g))
-    return randomized(g, g.edge_index, cam, opt, crease_cos, previous_silhouette, seed);
-  const EdgeIndex x = make_edge_index(g);  // geometry built by hand
-  if (x.by_sharpness.size() != g.n_edges()) return brute_force(g, cam, opt, crease_cos);
-  return randomized(g, x, cam, opt, crease_cos, previous_silhouette, seed);
+  DetectedEdges out = detect(g, cam, opt, previous_silhouette, seed, crease_cos);
+  if (opt.hidden && any(opt.kinds & EdgeKind::Crease)) out.sharp = back_sharp_edges(g, cam, crease_cos);
+  return out;
 }
 
 double image_length_px(const MeshGeometry& g, const Camera& cam, const std::vector<uint32_t>& edges) {

@@ -17,6 +17,11 @@ struct DetectedEdges {
   size_t silhouette = 0, border = 0, crease = 0;  // counts of every kind found, selected or not
   std::vector<uint32_t> silhouette_edges;  // every silhouette edge found, by index (next frame's start)
   size_t edges_tested = 0;                 // edges classified, each once (n_edges: brute force)
+  /// With opt.hidden and creases among opt.kinds: the sharp edges between two back faces
+  /// (normals differing by more than the crease angle; of no kind above), by index, as
+  /// EdgeKind::Crease. They are never drawn visible (nor in the ID image); their occluded
+  /// parts are hidden lines, so that a cube's back edges are drawn hidden.
+  std::vector<FeatureEdge> sharp;
 };
 
 /// The seed of a frame's random edges: its number mixed with a constant, so that a run
