@@ -206,6 +206,29 @@ constexpr double kSupercoverSlackPx = 1e-9;  // [output px]
 constexpr double kToneErrorBlurSigmaPx = 2.0;  // [output px]
 
 // ---------------------------------------------------------------------------------------
+// Hidden lines (--hidden; docs/pipeline.md, "Hidden lines").
+
+/// A hidden piece of an edge shorter than this gives no segment: an edge seen end-on, or a
+/// sliver between two visible runs that rounding of their edge parameters leaves.
+constexpr double kHiddenMinLengthPx = 1e-9;  // [output px]
+/// A hidden line is left out where it lies within this of a visible line on paper (ISO 128:
+/// a visible line wins where both fall): half a px, so that the back edges of a cube seen
+/// from the front (exactly under its front edges) and the ID image's end positions (half a
+/// sample beyond a run) are dropped, while a hidden line passing 1 px beside a visible one
+/// is kept.
+constexpr double kHiddenOnVisiblePx = 0.5;  // [output px]
+/// After that, hidden pieces shorter than this are left out too: what is left of a hidden
+/// line between a crossing and a corner, and the ID image's stubs (a visible run that stops
+/// short of its vertex leaves the last px or so hidden, beside the visible end).
+constexpr double kHiddenMinPiecePx = 1.0;  // [output px]
+/// Dashes of a hidden line are fitted per piece between corners: a turn of more than this
+/// between consecutive pieces of the polyline is a corner, where a dash turns the corner.
+constexpr double kHiddenDashCornerDeg = 30.0;  // [degrees]
+/// Pieces between corners are dashed when at least one gap fits with the dashes and gaps
+/// stretched or shrunk by at most this factor; shorter pieces are drawn solid.
+constexpr double kHiddenDashMaxStretch = 1.5;  // [1]
+
+// ---------------------------------------------------------------------------------------
 // Animation.
 
 /// Two unit vectors (rotation axes, directions) whose cross product is shorter than this
