@@ -4,6 +4,7 @@
 
 #include "core/errors.h"
 #include "core/math.h"
+#include "core/units.h"
 
 namespace inkline {
 
@@ -26,9 +27,40 @@ const Style& KindStyles::for_kind(EdgeKind k) const {
   return silhouette;
 }
 
+Style KindStyles::hidden_line(const Style& s) {
+  Style h;
+  h.name = s.name;
+  h.mode = StrokeMode::Centerline;
+  h.width_px = s.width_px / 2;
+  h.width_mm = s.width_mm / 2;
+  h.color = s.color;
+  return h;
+}
+
 const Style& StyleOptions::style_for(uint32_t mesh, EdgeKind kind) const {
   const auto it = per_mesh.find(mesh);
   return (it == per_mesh.end() ? styles : it->second).for_kind(kind);
+}
+
+const Style& StyleOptions::hidden_for(uint32_t mesh) const {
+  const auto it = per_mesh.find(mesh);
+  return (it == per_mesh.end() ? styles : it->second).hidden;
+}
+
+StyleOptions styles_in_px(const StyleOptions& opt, double mm_per_px) {
+  StyleOptions out = opt;
+  auto convert = [mm_per_px](KindStyles& k) {
+    for (Style* s : {&k.silhouette, &k.border, &k.crease, &k.hidden})
+      if (s->width_mm > 0.0 && mm_per_px > 0.0) s->width_px = s->width_mm / mm_per_px, s->width_mm = 0.0;
+  };
+  convert(out.styles);
+  for (auto& [mesh, k] : out.per_mesh) convert(k);
+  return out;
+}
+
+HiddenDash hidden_dash(const Style& s, double width_px) {
+  if (s.dash_period_px > 0.0) return {s.dash_on * s.dash_period_px, (1.0 - s.dash_on) * s.dash_period_px};
+  return {12.0 * width_px, 3.0 * width_px};  // ISO 128-20, line type 02 (dashed)
 }
 
 bool StyleOptions::any_periodic() const {
@@ -99,12 +131,19 @@ KindStyles sketchy() {
 }
 
 KindStyles technical() {
-  // Technical pen for plotters: constant-width centerlines, thinner creases.
+  // Technical pen for plotters: constant-width centerlines, widths on paper after ISO 128-20's
+  // 0.5 mm line group (docs/styles.md, "Hidden lines and line weights"): outlines wide,
+  // borders and creases one step of the ISO width series narrower, hidden lines narrow
+  // (half the wide line) and dashed 12 d / 3 d.
   Style s;
   s.mode = StrokeMode::Centerline;
-  s.width_px = 1.2;
+  s.width_mm = 0.5;
+  s.width_px = s.width_mm / kDefaultMmPerPx;
   KindStyles k = KindStyles::all(s);
-  k.crease.width_px = 0.6;
+  for (Style* thin : {&k.border, &k.crease}) {
+    thin->width_mm = 0.35;
+    thin->width_px = thin->width_mm / kDefaultMmPerPx;
+  }
   return k;
 }
 
@@ -161,7 +200,7 @@ KindStyles style_preset(const std::string& name) {
   for (const Preset& p : kPresets) {
     if (name != p.name) continue;
     KindStyles k = p.make();
-    for (Style* s : {&k.silhouette, &k.border, &k.crease}) s->name = name;
+    for (Style* s : {&k.silhouette, &k.border, &k.crease, &k.hidden}) s->name = name;
     return k;
   }
   throw InputError("unknown style preset '" + name + "' (known: " + style_preset_list() + ")");

@@ -37,6 +37,9 @@ struct Style {
   std::string name = "plain";
   StrokeMode mode = StrokeMode::Centerline;
   double width_px = 1.5;   // nominal width [output px]: rib length = width / 2
+  /// > 0: the width on paper, which wins over width_px and becomes px when the frame is
+  /// drawn, with its mm_per_px (styles_in_px) [mm]; 0: width_px holds.
+  double width_mm = 0.0;
   Rgba color;              // colour and base opacity
   /// Vertices are at most this far apart once an operation needs resampling (§6.2.1:
   /// "in practice, 2-3 pixels").
@@ -99,12 +102,19 @@ struct Style {
 };
 
 /// The styles of one mesh, by line kind. A path whose kind has several bits takes the
-/// first of silhouette, border, crease that it has.
+/// first of silhouette, border, crease that it has. `hidden` draws the occluded parts of
+/// every kind (--hidden): its width and colour, always as dashed centerlines
+/// (docs/styles.md, "Hidden lines and line weights").
 struct KindStyles {
   Style silhouette, border, crease;
+  Style hidden = hidden_line(Style{});
   const Style& for_kind(EdgeKind k) const;
-  /// The same style for every kind.
-  static KindStyles all(const Style& s) { return {s, s, s}; }
+  /// The same style for every kind; the hidden lines its thin line (hidden_line).
+  static KindStyles all(const Style& s) { return {s, s, s, hidden_line(s)}; }
+  /// The hidden line drawn with a visible style s: a centerline of half its width (ISO
+  /// 128-20's narrow line of a line group is half its wide line), in its colour, dashed with
+  /// ISO 128-20's dashes of 12 widths and gaps of 3.
+  static Style hidden_line(const Style& s);
 };
 
 /// Which styles the stylize stage uses (FrameOptions::style).
@@ -118,9 +128,23 @@ struct StyleOptions {
   bool clean_outlines = false;
 
   const Style& style_for(uint32_t mesh, EdgeKind kind) const;
+  /// The style of a mesh's hidden lines.
+  const Style& hidden_for(uint32_t mesh) const;
   /// Whether any style in use has a periodic pattern (pattern_period_px() > 0).
   bool any_periodic() const;
 };
+
+/// The options with every width given in mm (Style::width_mm > 0) as px at mm_per_px
+/// [mm / output px]: what the stylize stage draws with. Widths in px are left as they are.
+StyleOptions styles_in_px(const StyleOptions& opt, double mm_per_px);
+
+/// The dash and gap of a hidden line drawn with style s and pen width width_px [output px]:
+/// the style's dash-period and dash-on when it has them, else ISO 128-20's line type 02
+/// (dashes 12 d, gaps 3 d, d the pen width).
+struct HiddenDash {
+  double dash_px = 0.0, gap_px = 0.0;  // [output px]
+};
+HiddenDash hidden_dash(const Style& s, double width_px);
 
 /// The names --style and <style preset> take, from the one list of presets: "ink", "brush",
 /// "sketchy", "technical", "dashed", "sine".

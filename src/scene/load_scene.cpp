@@ -447,9 +447,10 @@ void read_style(ElementReader& r, Scene& scene) {
       r.fail("preset", "expected one of " + style_preset_list() + ", got " + quote(*preset));
     k = style_preset(trim(*preset));
   }
-  for (Style* s : {&k.silhouette, &k.border, &k.crease}) {
+  for (Style* s : {&k.silhouette, &k.border, &k.crease, &k.hidden}) {
     s->name = name;
     read_settings(r, style_settings(), *s, "style");
+    if (r.has("width")) s->width_mm = 0.0;  // a width in px replaces a preset's in mm
     if (r.has("wiggle-file")) resolve_style_file(scene, s->wiggle_file);
     if (r.has("texture")) resolve_style_file(scene, s->texture_file);
     load_style_files(*s);

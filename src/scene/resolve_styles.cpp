@@ -20,6 +20,7 @@ const KindStyles& named(const Scene& scene, const std::string& name) {
   return it->second;
 }
 
+// A choice for the visible lines: it turns the stylize stage on.
 bool any_choice(const StyleChoice& c) {
   return !c.all.empty() || !c.silhouette.empty() || !c.border.empty() || !c.crease.empty();
 }
@@ -30,6 +31,7 @@ KindStyles apply(const Scene& scene, const StyleChoice& choice, KindStyles base)
   if (!choice.silhouette.empty()) base.silhouette = named(scene, choice.silhouette).silhouette;
   if (!choice.border.empty()) base.border = named(scene, choice.border).border;
   if (!choice.crease.empty()) base.crease = named(scene, choice.crease).crease;
+  if (!choice.hidden.empty()) base.hidden = named(scene, choice.hidden).hidden;
   return base;
 }
 
@@ -41,11 +43,12 @@ StyleOptions resolve_styles(const Scene& scene) {
   opt.enabled = any_choice(scene.line_styles);
   opt.styles = apply(scene, scene.line_styles, opt.styles);
   for (size_t m = 0; m < scene.meshes.size(); ++m) {
-    if (!any_choice(scene.meshes[m].style)) continue;
-    opt.enabled = true;
-    opt.per_mesh[uint32_t(m)] = apply(scene, scene.meshes[m].style, opt.styles);
+    const StyleChoice& c = scene.meshes[m].style;
+    if (!any_choice(c) && c.hidden.empty()) continue;
+    opt.enabled = opt.enabled || any_choice(c);  // a hidden-style alone leaves the plain lines
+    opt.per_mesh[uint32_t(m)] = apply(scene, c, opt.styles);
   }
-  if (!scene.style_preset.empty()) {  // --style: the preset for every mesh and kind
+  if (!scene.style_preset.empty()) {  // --style: the preset for every mesh and kind (and hidden)
     opt.enabled = true;
     opt.styles = style_preset(scene.style_preset);
     opt.per_mesh.clear();

@@ -20,6 +20,7 @@ namespace inkline {
 /// empty = inherit (a mesh's from <lines>, <lines>' = plain lines).
 struct StyleChoice {
   std::string all, silhouette, border, crease;
+  std::string hidden;  // the occluded parts of every kind (--hidden)
 };
 
 struct SceneMesh {
