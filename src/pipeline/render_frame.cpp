@@ -1,6 +1,7 @@
 #include "pipeline/render_frame.h"
 
 #include "hatch/hatch_frame.h"
+#include "pipeline/hidden_layer.h"
 #include "link/make_paths.h"
 #include "link/path_stats.h"
 #include "particles/particle_paths.h"
@@ -164,7 +165,7 @@ FrameResult render_frame(const MeshGeometry& g, const Camera& cam, const FrameOp
   if (opt.style.enabled) {
     const StyleFrame cues = style_frame(g, cam);
     if (!out.state.first_cues) out.state.first_cues = cues;  // a first frame is its own reference
-    lines.strokes = stylize_paths(linked.paths, cues, *out.state.first_cues, opt.style);
+    lines.strokes = stylize_paths(linked.paths, cues, *out.state.first_cues, styles_in_px(opt.style, opt.mm_per_px));
     st.add_ms("stylize", t.ms());
   } else {
     lines.strokes = path_strokes(linked.paths, opt.line_width_px, opt.link.smooth_px);
@@ -173,6 +174,9 @@ FrameResult render_frame(const MeshGeometry& g, const Camera& cam, const FrameOp
     st.add_ms("smooth", t.ms());
   }
   out.frame.add_layer(std::move(lines));
+  if (opt.detect.hidden)  // the occluded parts, dashed, under the visible lines
+    out.frame.add_layer(hidden_layer(g, cam, opt, detected, visible.segments, has_ids ? &id_image : nullptr,
+                                      linked.paths, st));
 
   if (opt.hatch.enabled) {  // hatching (pen-and-ink §3): under the lines, stopping at them
     t.restart();

@@ -301,6 +301,12 @@ std::vector<Setting<Scene>> make_scene_settings() {
                         "an edge between two front faces is a crease when their normals differ "
                         "by more than this",
                         [](auto& s) -> auto& { return s.frame.detect.crease_angle_deg; }));
+  t.push_back(boolean<S>({"lines", "hidden", "--hidden", kLines},
+                         "also draw the occluded parts of the lines drawn (and of the sharp edges "
+                         "between two back faces, when creases are drawn), dashed and thinner, in "
+                         "a layer \"hidden\" under the visible lines; where one falls on a visible "
+                         "line it is left out (docs/pipeline.md, \"Hidden lines\")",
+                         [](auto& s) -> auto& { return s.frame.detect.hidden; }));
   t.push_back(choice<S>({"lines", "detect", "--detect", kLines}, {"brute", "random"},
                         "how silhouette edges are found each frame: brute tests every edge; random "
                         "(animations; hybrid paper §2) tests last frame's silhouette edges and a "
@@ -631,6 +637,10 @@ std::vector<Setting<StyleChoice>> make_style_choice_settings() {
   t.push_back(text<C>({"", "crease-style", "", ""}, SettingType::Text,
                       "a `<style>` or preset for creases (wins over `style`)",
                       [](auto& c) -> auto& { return c.crease; }));
+  t.push_back(text<C>({"", "hidden-style", "", ""}, SettingType::Text,
+                      "a `<style>` or preset for hidden lines (`--hidden`; wins over `style`): "
+                      "its width and colour, dashed",
+                      [](auto& c) -> auto& { return c.hidden; }));
   return t;
 }
 
