@@ -25,6 +25,10 @@ struct SvgReadOptions {
   /// within this of its piece of curve (and so the curve within this of its chords). Raised
   /// for curves too wide or too far out to reach it (tol::kDiffFlattenRel, tol::kDiffSameRel).
   double flatten_tol_px = 0.01;  // [px]
+  /// Non-empty: only the drawing elements inside a <g> whose id contains this (an inkline
+  /// layer: "hidden", "lines", "hatching"; also an Inkscape layer whose id holds the name)
+  /// are read; a file with no such group is refused.
+  std::string layer;
 };
 
 /// Reads every drawing element of an SVG file: <path> (M L H V C S Q T Z, absolute and

@@ -146,6 +146,7 @@ struct Reader {
   SvgGeometry out;
   long visited = 0;
   pugi::xml_node at;  // the element being read, for the line in messages
+  bool layer_found = false;  // a group of SvgReadOptions::layer was met
 
   [[noreturn]] void fail(const std::string& what) const {
     throw InputError(source, what, at ? line_of(text, at.offset_debug()) : 0);
@@ -406,6 +407,7 @@ struct Reader {
     int use_depth;  // <use> references followed to get here
     bool via_use;   // the target of a <use> (read even when a definition)
     bool siblings;
+    bool in_layer;  // inside the layer read (SvgReadOptions::layer), or no layer asked for
   };
 
   // Every node of the drawing in document order, <use> expanded, with an explicit stack: the
@@ -413,7 +415,7 @@ struct Reader {
   // element budget (limits.h), so neither deep nor exponential input can exhaust the stack,
   // memory or time.
   void walk(pugi::xml_node root) {
-    std::vector<Frame> stack{{root, Affine(1.0), 1, 0, false, false}};
+    std::vector<Frame> stack{{root, Affine(1.0), 1, 0, false, false, opt.layer.empty()}};
     while (!stack.empty()) {
       Frame& top = stack.back();
       if (!top.node) {
@@ -438,7 +440,10 @@ struct Reader {
     const std::string_view name = n.name();
     if (!f.via_use && is_definition(name)) return;
     const Affine m = f.m * transform_of(n);
-    if (name == "path") {
+    const bool drawn = f.in_layer;
+    if (!drawn && (name == "path" || name == "polyline" || name == "polygon" || name == "line" || name == "rect")) {
+      return;
+    } else if (name == "path") {
       ++out.paths;
       path(n.attribute("d").value(), m);
     } else if (name == "polyline" || name == "polygon") {
@@ -467,12 +472,21 @@ struct Reader {
       const pugi::xml_node target = it->second;
       const std::string_view tname = target.name();
       if (tname == "symbol" || tname == "g")
-        stack.push_back({target.first_child(), mu * transform_of(target), f.depth + 1, f.use_depth + 1, false, true});
+        stack.push_back({target.first_child(), mu * transform_of(target), f.depth + 1, f.use_depth + 1, false,
+                         true, drawn || in_layer(target)});
       else
-        stack.push_back({target, mu, f.depth + 1, f.use_depth + 1, true, false});
+        stack.push_back({target, mu, f.depth + 1, f.use_depth + 1, true, false, drawn});
     } else {  // svg, g, a, switch, … : containers
-      stack.push_back({n.first_child(), m, f.depth + 1, f.use_depth, false, true});
+      stack.push_back({n.first_child(), m, f.depth + 1, f.use_depth, false, true, drawn || in_layer(n)});
     }
+  }
+
+  // Whether n is a group of the layer read: a <g> whose id contains SvgReadOptions::layer.
+  bool in_layer(pugi::xml_node n) {
+    if (opt.layer.empty() || std::string_view(n.name()) != "g") return false;
+    const bool yes = std::string_view(n.attribute("id").value()).find(opt.layer) != std::string_view::npos;
+    layer_found = layer_found || yes;
+    return yes;
   }
 
   // Every element with an id, first one wins (document order, without recursion).
@@ -501,6 +515,8 @@ SvgGeometry parse(std::string_view text, const std::string& source, const SvgRea
   Reader r{name, text, opt, {}, {}, 0, {}};
   r.collect_ids(root);
   r.walk(root);
+  if (!opt.layer.empty() && !r.layer_found)
+    throw InputError(name, "no layer " + quote(opt.layer) + ": no <g> whose id contains it");
   return std::move(r.out);
 }
 

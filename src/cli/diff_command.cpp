@@ -26,7 +26,7 @@ std::string diff_help() {
     return o.str();
   };
   auto pow2 = [](double v) { return "2^" + std::to_string(std::ilogb(v)); };
-  return "Usage: inkline diff A.svg B.svg [--tol PX] [--min R] [--scale-b F] [--json]\n\n"
+  return "Usage: inkline diff A.svg B.svg [--tol PX] [--min R] [--scale-b F] [--layer NAME] [--json]\n\n"
          "Compares two vector drawings (paths, polylines, polygons, lines, rects, <use>, group\n"
          "transforms; curves flattened to " + g(SvgReadOptions{}.flatten_tol_px) +
          " px). Prints precision (share of A's length within PX\n"
@@ -44,6 +44,9 @@ std::string diff_help() {
          "  --scale-b F  B's coordinates are multiplied by F (> 0) before comparing: a drawing\n"
          "             made at another size (--scale-b 0.125: a 4096 px render against a\n"
          "             512 px one); PX stays in A's px\n"
+         "  --layer NAME  compare only what lies inside a <g> whose id contains NAME in both\n"
+         "             files (an inkline layer: hidden, lines, hatching); a file without one\n"
+         "             is refused\n"
          "  --json     print the figures as one JSON object\n"
          "Refused as bad input (exit 2): control characters (&#0; too), arcs, non-finite numbers,\n"
          "nesting deeper than " + n(limits::kMaxSvgNestingDepth) + " levels, <use> chains longer than " +
@@ -66,6 +69,7 @@ int diff_command(int argc, char** argv) {
   DiffOptions opt;
   bool json = false;
   double scale_b = 1.0;
+  SvgReadOptions read;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&]() -> std::string {
@@ -84,6 +88,11 @@ int diff_command(int argc, char** argv) {
     } else if (a == "--scale-b") {
       scale_b = parse_number(a, value());
       if (!(scale_b > 0) || !std::isfinite(scale_b)) throw InputError("option '--scale-b': must be greater than 0");
+    } else if (a == "--layer") {
+      read.layer = value();
+      if (read.layer.empty() || read.layer.find_first_of("\"<>& \t\n") != std::string::npos)
+        throw InputError("option '--layer': expected a layer name (the id of a <g>, or part of it), got " +
+                         quote(read.layer));
     } else if (a == "--json") {
       json = true;
     } else if (!a.empty() && a[0] == '-') {
@@ -93,8 +102,8 @@ int diff_command(int argc, char** argv) {
     }
   }
   if (files.size() != 2) throw InputError("inkline diff: expected two SVG files (see inkline diff --help)");
-  const SvgGeometry a = read_svg_geometry(files[0]);
-  SvgGeometry b = read_svg_geometry(files[1]);
+  const SvgGeometry a = read_svg_geometry(files[0], read);
+  SvgGeometry b = read_svg_geometry(files[1], read);
   if (scale_b != 1.0)
     for (auto& line : b.polylines)
       for (glm::dvec2& p : line) p *= scale_b;

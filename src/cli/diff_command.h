@@ -4,7 +4,7 @@
 
 namespace inkline {
 
-/// inkline diff A.svg B.svg [--tol PX] [--min R] [--json]: 0 same, 1 different.
+/// inkline diff A.svg B.svg [--tol PX] [--min R] [--scale-b F] [--layer NAME] [--json]: 0 same, 1 different.
 int diff_command(int argc, char** argv);
 
 extern const char* const kDiffHelp;

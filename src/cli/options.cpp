@@ -19,7 +19,7 @@ Usage:
   inkline render --help        the render options
   inkline settings [--markdown]
                                every setting: flag, scene attribute, default, range
-  inkline diff A.svg B.svg [--tol PX] [--min R] [--scale-b F] [--json]
+  inkline diff A.svg B.svg [--tol PX] [--min R] [--scale-b F] [--layer NAME] [--json]
                                compare two drawings (exit 0 same, 1 different)
   inkline bench-accuracy [...] the speed / accuracy table of docs/accuracy.md
   inkline --help | --version
