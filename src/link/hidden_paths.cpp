@@ -105,6 +105,7 @@ bool slab(double a, double b, double m, double M, double& lo, double& hi) {
 bool capsule_interval(glm::dvec2 p, glm::dvec2 q, glm::dvec2 a, glm::dvec2 b, double r, double& lo,
                       double& hi) {
   const glm::dvec2 d = q - p, ab = b - a;
+  if (d == glm::dvec2(0.0)) return false;  // a point piece: no length to cover
   double l = INFINITY, h = -INFINITY;
   auto take = [&](double x, double y) { l = std::min(l, x), h = std::max(h, y); };
   double x, y;

@@ -26,7 +26,8 @@ HiddenPaths hidden_paths(const std::vector<Segment>& hidden, const MeshGeometry&
                          const std::vector<Path>& visible, double max_angle_deg = 45.0);
 
 /// The parameter interval [lo, hi] ⊂ [0, 1] of the piece p + u (q − p) within r of the
-/// segment [a, b] (a capsule is convex, so it is one interval); false when none.
+/// segment [a, b] (a capsule is convex, so it is one interval); false when none or when
+/// p == q.
 bool capsule_interval(glm::dvec2 p, glm::dvec2 q, glm::dvec2 a, glm::dvec2 b, double r, double& lo,
                       double& hi);
 

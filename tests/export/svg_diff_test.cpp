@@ -179,3 +179,24 @@ TEST(svg_diff, cli_exit_codes) {
   EXPECT_EQ(run("diff " + a + " /nonexistent.svg"), 2);
   EXPECT_EQ(run("diff " + a), 2);
 }
+
+// --layer: only what lies inside a <g> whose id contains the name (an inkline layer, or an
+// Inkscape layer keeping the name in its id); a file without one is refused.
+TEST(svg_diff, layer_keeps_one_group) {
+  const std::string s = svg(
+      "<g id=\"hidden\"><path d=\"M 0 0 L 10 0\"/><g><line x1=\"0\" y1=\"5\" x2=\"0\" y2=\"9\"/></g></g>"
+      "<g id=\"layer-lines\" inkscape:label=\"lines\"><path d=\"M 0 20 L 30 20\"/></g>"
+      "<path d=\"M 0 40 L 1 40\"/>");
+  EXPECT_EQ(parse_svg_geometry(s, "a.svg").polylines.size(), 4u);
+  SvgReadOptions opt;
+  opt.layer = "hidden";
+  const SvgGeometry h = parse_svg_geometry(s, "a.svg", opt);
+  EXPECT_EQ(h.polylines.size(), 2u);
+  EXPECT_EQ(h.paths, 2u);
+  opt.layer = "lines";
+  const SvgGeometry l = parse_svg_geometry(s, "a.svg", opt);
+  ASSERT_EQ(l.polylines.size(), 1u);
+  EXPECT_EQ(l.polylines[0][1], glm::dvec2(30, 20));
+  opt.layer = "hatching";
+  EXPECT_THROW(parse_svg_geometry(s, "a.svg", opt), InputError);
+}

@@ -60,3 +60,29 @@ TEST(resolve_styles, errors_name_the_problem) {
   // mesh b names "wob", which is not defined here.
   EXPECT_THROW(resolve_styles(load_scene(scene_file("e5.xml", ""))), InputError);
 }
+
+// hidden-style chooses the hidden lines' style (a preset's hidden line, or a <style> as
+// written) without turning the visible lines' styles on; a width in px replaces a preset's
+// width in mm.
+TEST(resolve_styles, hidden_style) {
+  const Scene s = load_scene(scene_file("h.xml",
+      "<style name=\"wob\" width=\"0.4\"/>\n"
+      "<style name=\"tech2\" preset=\"technical\" width=\"2\"/>\n"
+      "<lines hidden=\"true\" hidden-style=\"technical\"/>\n"));
+  EXPECT_TRUE(s.frame.detect.hidden);
+  EXPECT_EQ(s.styles.at("tech2").silhouette.width_mm, 0.0);
+  EXPECT_EQ(s.styles.at("tech2").silhouette.width_px, 2.0);
+  const StyleOptions o = resolve_styles(s);
+  EXPECT_EQ(o.hidden_for(0).width_mm, 0.25);
+  EXPECT_EQ(o.hidden_for(1).name, "wob");  // mesh b's style="wob": its hidden line too
+  EXPECT_EQ(o.hidden_for(1).width_px, 0.4);
+}
+
+TEST(resolve_styles, hidden_style_alone_keeps_plain_lines) {
+  Scene s;
+  s.meshes.resize(1);
+  s.line_styles.hidden = "technical";
+  const StyleOptions o = resolve_styles(s);
+  EXPECT_FALSE(o.enabled);
+  EXPECT_EQ(o.hidden_for(0).width_mm, 0.25);
+}
