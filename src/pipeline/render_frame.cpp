@@ -1,10 +1,10 @@
 #include "pipeline/render_frame.h"
 
 #include "hatch/hatch_frame.h"
-#include "pipeline/hidden_layer.h"
 #include "link/make_paths.h"
 #include "link/path_stats.h"
 #include "particles/particle_paths.h"
+#include "pipeline/hidden_layer.h"
 #include "silhouette/detect_edges.h"
 #include "stylize/style_frame.h"
 #include "stylize/stylize_paths.h"

@@ -7,12 +7,13 @@
 namespace inkline {
 namespace {
 
-const KindStyles& named(const Scene& scene, const std::string& name) {
+// The styles a choice names; attribute: the choice's attribute, for the message.
+const KindStyles& named(const Scene& scene, const std::string& name, const char* attribute) {
   if (const auto it = scene.styles.find(name); it != scene.styles.end()) return it->second;
   static std::map<std::string, KindStyles> presets;
   const auto& names = style_preset_names();
   if (std::find(names.begin(), names.end(), name) == names.end())
-    throw InputError(scene.source, "unknown style '" + name +
+    throw InputError(scene.source, "'" + std::string(attribute) + "' names an unknown style '" + name +
                                        "' (define it with <style name=…> or use a preset: " +
                                        style_preset_list() + ")");
   auto [it, fresh] = presets.try_emplace(name);
@@ -27,11 +28,11 @@ bool any_choice(const StyleChoice& c) {
 
 // The styles of `choice` laid over `base`.
 KindStyles apply(const Scene& scene, const StyleChoice& choice, KindStyles base) {
-  if (!choice.all.empty()) base = named(scene, choice.all);
-  if (!choice.silhouette.empty()) base.silhouette = named(scene, choice.silhouette).silhouette;
-  if (!choice.border.empty()) base.border = named(scene, choice.border).border;
-  if (!choice.crease.empty()) base.crease = named(scene, choice.crease).crease;
-  if (!choice.hidden.empty()) base.hidden = named(scene, choice.hidden).hidden;
+  if (!choice.all.empty()) base = named(scene, choice.all, "style");
+  if (!choice.silhouette.empty()) base.silhouette = named(scene, choice.silhouette, "silhouette-style").silhouette;
+  if (!choice.border.empty()) base.border = named(scene, choice.border, "border-style").border;
+  if (!choice.crease.empty()) base.crease = named(scene, choice.crease, "crease-style").crease;
+  if (!choice.hidden.empty()) base.hidden = named(scene, choice.hidden, "hidden-style").hidden;
   return base;
 }
 

@@ -92,7 +92,7 @@ TEST(cli_hidden, bad_values) {
       << "<inkline version=\"1\"><mesh file=\"cube.off\"/><lines hidden=\"true\" hidden-style=\"nope\"/></inkline>\n";
   for (const auto& [args, words] : std::vector<std::pair<std::string, std::string>>{
            {"render a.xml -o a.svg", "'hidden'"},
-           {"render b.xml -o b.svg", "'nope'"},
+           {"render b.xml -o b.svg", "'hidden-style' names an unknown style 'nope'"},
            {"render cube.off --hidden=1 -o c.svg", "--hidden"}}) {
     const auto r = run_inkline(args, dir);
     EXPECT_EQ(r.code, 2) << args;
