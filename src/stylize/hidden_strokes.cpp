@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/limits.h"
 #include "core/math.h"
 #include "core/tolerances.h"
 
@@ -11,7 +12,9 @@ namespace inkline {
 std::vector<double> fitted_dashes(const std::vector<glm::dvec2>& points, bool closed, double dash,
                                   double gap) {
   const size_t n = points.size();
-  if (n < 2 || !(dash > 0.0) || !(gap > 0.0)) return {};
+  // A period below limits::kMinDashPeriodPx (a hairline pen) would write a dash array as long
+  // as the path in half px: drawn solid.
+  if (n < 2 || !(dash > 0.0) || !(gap > 0.0) || !(dash + gap >= limits::kMinDashPeriodPx)) return {};
   const size_t pieces = closed && n > 2 ? n : n - 1;
   // The lengths of the stretches between corners.
   std::vector<double> runs;

@@ -17,7 +17,8 @@ namespace inkline {
 /// way; else the piece is drawn solid. At a corner the dashes of both pieces join into one
 /// that turns it. Returns on, off, on, … lengths summing to the polyline's length, closed by
 /// one more gap as long as the polyline (so that the array never repeats); empty when the
-/// whole polyline is solid. points: a closed polyline without its first point repeated.
+/// whole polyline is solid, or when dash + gap is below limits::kMinDashPeriodPx. points: a
+/// closed polyline without its first point repeated.
 std::vector<double> fitted_dashes(const std::vector<glm::dvec2>& points, bool closed, double dash,
                                   double gap);
 

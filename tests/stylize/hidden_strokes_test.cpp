@@ -44,6 +44,7 @@ TEST(fitted_dashes, short_pieces_are_solid) {
   EXPECT_TRUE(fitted_dashes({{0, 0}, {12, 0}}, false, 9.0, 2.25).empty());
   EXPECT_TRUE(fitted_dashes({{0, 0}}, false, 9.0, 2.25).empty());
   EXPECT_TRUE(fitted_dashes({{0, 0}, {0, 0}}, false, 9.0, 2.25).empty());
+  EXPECT_TRUE(fitted_dashes({{0, 0}, {4000, 0}}, false, 0.3, 0.1).empty());  // a hairline: solid
   const std::vector<double> d = fitted_dashes({{0, 0}, {40, 0}, {40, 5}, {80, 5}}, false, 9.0, 2.25);
   EXPECT_NEAR(drawn(d), 85.0, 1e-9);
 }
