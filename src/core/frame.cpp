@@ -42,6 +42,18 @@ std::vector<Layer> split_lines(const Layer& lines, uint32_t meshes) {
   return out;
 }
 
+std::vector<Layer> split_meshes(const Layer& layer, const char* what, uint32_t meshes) {
+  if (meshes <= 1) return {layer};
+  std::vector<Layer> out(meshes);
+  for (uint32_t m = 0; m < meshes; ++m) {
+    out[m].kind = layer.kind, out[m].edges = layer.edges, out[m].mesh = m;
+    out[m].name = layer_name(what, m, meshes);
+  }
+  for (const Stroke& s : layer.strokes) out[std::min(s.mesh, meshes - 1)].strokes.push_back(s);
+  out.erase(std::remove_if(out.begin(), out.end(), [](const Layer& l) { return l.strokes.empty(); }), out.end());
+  return out;
+}
+
 const Layer* Frame::find(LayerKind kind) const {
   for (const Layer& l : layers)
     if (l.kind == kind) return &l;

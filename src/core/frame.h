@@ -68,6 +68,10 @@ struct Frame {
 /// kind ("silhouette") in a scene of one mesh, else "mesh N silhouette" (N from 1).
 std::vector<Layer> split_lines(const Layer& lines, uint32_t meshes);
 
+/// A layer of several meshes' strokes as one layer per mesh (by Stroke::mesh, in mesh order,
+/// empty ones left out) named layer_name(what, mesh, meshes); with one mesh, the layer itself.
+std::vector<Layer> split_meshes(const Layer& layer, const char* what, uint32_t meshes);
+
 /// A layer's name for a kind of line (or none) and a mesh, as split_lines names them.
 std::string layer_name(const char* what, uint32_t mesh, uint32_t meshes);
 

@@ -6,6 +6,7 @@
 #include "link/make_paths.h"
 #include "link/path_stats.h"
 #include "particles/particle_paths.h"
+#include "pipeline/hidden_layer.h"
 #include "plot/plot_frame.h"
 #include "silhouette/detect_edges.h"
 #include "stylize/style_frame.h"
@@ -179,7 +180,7 @@ FrameResult render_frame(const MeshGeometry& g, const Camera& cam, const FrameOp
   if (opt.style.enabled) {
     const StyleFrame cues = style_frame(g, cam);
     if (!out.state.first_cues) out.state.first_cues = cues;  // a first frame is its own reference
-    lines.strokes = stylize_paths(linked.paths, cues, *out.state.first_cues, opt.style);
+    lines.strokes = stylize_paths(linked.paths, cues, *out.state.first_cues, styles_in_px(opt.style, opt.mm_per_px));
     st.add_ms("stylize", t.ms());
   } else {
     lines.strokes = path_strokes(linked.paths, opt.line_width_px, opt.link.smooth_px);
@@ -188,6 +189,12 @@ FrameResult render_frame(const MeshGeometry& g, const Camera& cam, const FrameOp
     st.add_ms("smooth", t.ms());
   }
   out.frame.add_layer(std::move(lines));
+  const uint32_t meshes = g.face_mesh.empty() ? 1u : g.face_mesh.back() + 1;
+  if (opt.detect.hidden)  // the occluded parts, dashed, under the visible lines: a layer per mesh
+    for (Layer& l : split_meshes(hidden_layer(g, cam, opt, detected, visible.segments, has_ids ? &id_image : nullptr,
+                                              linked.paths, st),
+                                 "hidden", meshes))
+      out.frame.add_layer(std::move(l));
 
   if (opt.hatch.enabled) {  // hatching (pen-and-ink §3): under the lines, stopping at them
     t.restart();
@@ -208,7 +215,7 @@ FrameResult render_frame(const MeshGeometry& g, const Camera& cam, const FrameOp
   const auto whole = std::find_if(layers.begin(), layers.end(), [](const Layer& l) { return l.kind == LayerKind::Lines; });
   const Layer lines_whole = std::move(*whole);
   layers.erase(whole);
-  for (Layer& l : split_lines(lines_whole, g.face_mesh.empty() ? 1u : g.face_mesh.back() + 1)) out.frame.add_layer(std::move(l));
+  for (Layer& l : split_lines(lines_whole, meshes)) out.frame.add_layer(std::move(l));
 
   out.frame.title = opt.page.title;
   out.frame.description = opt.page.description;

@@ -402,3 +402,20 @@ TEST(print, a_sheet_lays_out_four_views_aligned_in_first_or_third_angle) {
   EXPECT_FALSE(fs::exists(dir + "/bad.svg"));
   EXPECT_FALSE(fs::exists(dir + "/bad-0001.svg"));
 }
+
+TEST(print, a_scene_of_two_meshes_has_layers_per_mesh_and_kind) {
+  const std::string dir = fresh_dir("print-meshes");
+  write_cube(dir, 1.0);
+  std::ofstream(dir + "/two.xml") << "<inkline version=\"1\">\n<mesh file=\"cube.off\"/>\n"
+                                     "<mesh file=\"cube.off\"><translate v=\"0.5,0.5,1.5\"/></mesh>\n"
+                                     "<lines hidden=\"true\"/>\n</inkline>\n";
+  const auto r = run_inkline("render two.xml -o two.svg", dir);
+  ASSERT_EQ(r.code, 0) << r.output;
+  pugi::xml_document doc;
+  ASSERT_TRUE(doc.load_file((dir + "/two.svg").c_str()));
+  std::vector<std::string> labels;
+  for (pugi::xml_node g : doc.child("svg").children("g")) labels.push_back(g.attribute("inkscape:label").value());
+  EXPECT_EQ(labels, (std::vector<std::string>{"mesh 1 hidden", "mesh 2 hidden", "mesh 1 crease", "mesh 2 crease",
+                                              "mesh 1 silhouette", "mesh 2 silhouette"}))
+      << r.output;
+}

@@ -60,3 +60,18 @@ TEST(frame, lines_split_into_a_layer_per_mesh_and_kind_creases_first) {
   for (const Layer& l : split) f.add_layer(l);
   EXPECT_EQ(f.strokes(LayerKind::Lines).size(), 6u);
 }
+
+TEST(frame, a_layer_of_several_meshes_splits_by_mesh) {
+  Layer hidden = make_layer(LayerKind::Hidden, "hidden");
+  hidden.strokes = {line(EdgeKind::Crease, 2, 0), line(EdgeKind::Silhouette, 0, 1), line(EdgeKind::Border, 2, 2)};
+  const std::vector<Layer> split = split_meshes(hidden, "hidden", 3);
+  ASSERT_EQ(split.size(), 2u);  // mesh 2 has none
+  EXPECT_EQ(split[0].name, "mesh 1 hidden");
+  EXPECT_EQ(split[1].name, "mesh 3 hidden");
+  EXPECT_EQ(split[1].strokes.size(), 2u);
+  EXPECT_EQ(split[1].kind, LayerKind::Hidden);
+  const std::vector<Layer> one = split_meshes(hidden, "hidden", 1);
+  ASSERT_EQ(one.size(), 1u);
+  EXPECT_EQ(one[0].name, "hidden");
+  EXPECT_EQ(one[0].strokes.size(), 3u);
+}
