@@ -292,7 +292,9 @@ constexpr double kDiffFlattenRel = 0x1p-30;  // [1]
 /// 10^300 px: 16 at most, 50 000 chords): this depth is never reached, it bounds the loop.
 constexpr int kDiffMaxFlattenDepth = 20;  // [levels]
 
-// ---- Paper (resolve_page, prepare_scene) ----
+// ---------------------------------------------------------------------------------------
+// Paper (--page, --scale: resolve_page, prepare_scene).
+
 /// A true-scale drawing counts as on its page while its projected vertices lie within this
 /// of the image's edges: a vertex exactly on the edge rounds either way.
 constexpr double kPageFitSlackPx = 1e-6;  // [output px]

@@ -1,5 +1,8 @@
 #include "pipeline/sheet.h"
 
+#include "core/timer.h"
+#include "plot/plot_frame.h"
+
 namespace inkline {
 
 FrameResult render_sheet(const PreparedScene& prepared, const FrameOptions& opt, SceneRenderers& renderers,
@@ -13,6 +16,7 @@ FrameResult render_sheet(const PreparedScene& prepared, const FrameOptions& opt,
   for (const SheetView& v : prepared.sheet) {
     FrameOptions o = opt;
     o.page.offset_px = v.offset_px;  // render_frame puts its image there on the paper
+    o.plot.enabled = false;          // the whole sheet is plotted below, a layer per pen
     FrameResult r = render_frame(prepared.geometry, v.camera, o, renderers, frame_number);
     if (!opt.page.on_paper)  // no paper: the image is the sheet, moved here
       for (Layer& l : r.frame.layers)
@@ -26,6 +30,14 @@ FrameResult render_sheet(const PreparedScene& prepared, const FrameOptions& opt,
     }
     for (const auto& [k, ms] : r.stats.ms) out.stats.add_ms(v.view + "." + k, ms);
     for (const auto& [k, n] : r.stats.counts) out.stats.add_count(v.view + "." + k, n);
+  }
+  if (opt.plot.enabled) {  // plotter mode: the views' lines ordered together, pen by pen
+    Timer t;
+    PlotFrame plotted = plot_frame(out.frame, opt.plot);
+    out.stats.add_ms(plotted.ms);
+    out.stats.add_ms("plot", t.ms());
+    for (const auto& [key, v] : plot_count_list(plotted.counts)) out.stats.add_count("plot." + key, v);
+    out.frame = std::move(plotted.frame);
   }
   return out;
 }

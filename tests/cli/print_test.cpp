@@ -419,3 +419,16 @@ TEST(print, a_scene_of_two_meshes_has_layers_per_mesh_and_kind) {
                                               "mesh 1 silhouette", "mesh 2 silhouette"}))
       << r.output;
 }
+
+TEST(print, a_plotted_sheet_has_a_layer_per_pen) {
+  const std::string dir = fresh_dir("print-sheet-plot");
+  const std::string box = write_cube(dir, 1.0, 2.0, 3.0);
+  const auto r = run_inkline("render '" + box + "' --sheet --page A4 --plotter -o s.svg --stats s.json", dir);
+  ASSERT_EQ(r.code, 0) << r.output;
+  pugi::xml_document doc;
+  ASSERT_TRUE(doc.load_file((dir + "/s.svg").c_str()));
+  std::vector<std::string> ids;
+  for (pugi::xml_node g : doc.child("svg").children("g")) ids.push_back(g.attribute("id").value());
+  EXPECT_EQ(ids, (std::vector<std::string>{"pen-1"})) << "one pen draws every view";
+  EXPECT_NE(inkline::test::slurp(dir + "/s.json").find("\"plot\""), std::string::npos);
+}
