@@ -32,6 +32,10 @@ NumberList parse_numbers(const std::string& text, size_t n);
 /// A whole string as a decimal int. Nothing otherwise.
 std::optional<int> parse_int(const std::string& text);
 
+/// Whether s is UTF-8 text that XML and PDF metadata can hold: valid UTF-8 (shortest forms,
+/// no surrogates, at most U+10FFFF) and no control character but tab and line feed.
+bool is_plain_text(const std::string& s);
+
 /// A number as the messages, --help and the docs show it: shortest of 6 significant digits
 /// ("35", "2.5", "0.001").
 std::string format_number(double v);

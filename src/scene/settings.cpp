@@ -621,7 +621,10 @@ std::vector<Setting<Scene>> make_scene_settings() {
         std::tuple{"description", "--description", "the document's description (SVG <desc> and "
                                                    "metadata, PDF Subject)", &PageOptions::description}}) {
     Setting<S> s = row<S>("output", attr, flag, kOutput, SettingType::Words, "", help);
-    s.set = [f = field](S& sc, const string& text, const Complain&) { sc.frame.page.*f = trim(text); };
+    s.set = [f = field](S& sc, const string& text, const Complain& c) {
+      if (!is_plain_text(text)) fail(c, "must be UTF-8 text without control characters");
+      sc.frame.page.*f = trim(text);
+    };
     s.show = [f = field](const S& sc) { return sc.frame.page.*f; };
     t.push_back(std::move(s));
   }

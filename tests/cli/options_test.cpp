@@ -62,7 +62,8 @@ TEST(options, a_bad_value_gets_the_same_words_from_both) {
   const std::string dir = test::fresh_dir("options-bad");
   write(dir + "/m.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
   for (const Setting<Scene>& s : scene_settings()) {
-    // (A switch and a text such as a title have no bad value.)
+    // (A switch has no bad value, and a title's, a control character or broken UTF-8, is tested
+    // apart: tests/cli/print_test.cpp.)
     if (s.custom || s.element.empty() || s.flag.empty() || s.type == SettingType::Bool ||
         s.type == SettingType::Words)
       continue;

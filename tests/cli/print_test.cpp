@@ -336,7 +336,9 @@ TEST(print, bad_paper_options_exit_2_with_one_line_and_write_nothing) {
                         Case{"--scale 1:2 --units mm", "needs an orthographic camera"},
                         Case{"--scale 1:2 --units mm --view front --page A4 --fit-page", "give one of them"},
                         Case{"--fit-page", "'--fit-page' needs a page"}, Case{"--landscape", "'--landscape' needs a page"},
-                        Case{"--view sideways", "'--view': expected one of"}}) {
+                        Case{"--view sideways", "'--view': expected one of"},
+                        Case{"--title \"$(printf 'a\\377')\"", "'--title': must be UTF-8 text"},
+                        Case{"--description \"$(printf 'a\\001b')\"", "'--description': must be UTF-8 text"}}) {
     SCOPED_TRACE(c.args);
     const auto r = run_inkline("render '" + cube + "' " + c.args + " -o bad.svg", dir);
     EXPECT_EQ(r.code, 2) << r.output;

@@ -1,5 +1,6 @@
 // Paper sizes, lengths and scales as the settings read them.
 #include "scene/paper.h"
+#include "scene/parse_text.h"
 
 #include <gtest/gtest.h>
 
@@ -49,4 +50,13 @@ TEST(paper, model_units_and_scales) {
   EXPECT_EQ(scale_text(2.0), "2:1");
   EXPECT_EQ(scale_text(1.0), "1:1");
   EXPECT_EQ(scale_text(0.3), "0.3");
+}
+
+TEST(paper, titles_are_plain_utf8_text) {
+  EXPECT_TRUE(is_plain_text("Fan disk, part 3 — Ø 12 mm <rev. A> & co"));
+  EXPECT_TRUE(is_plain_text("tab\there\nand a line"));
+  EXPECT_TRUE(is_plain_text("\xf0\x9f\x93\x90"));  // U+1F4D0
+  for (const char* bad : {"\xff", "a\xc3", "\xc0\xaf", "\xe0\x80\xaf", "\xed\xa0\x80", "\xf4\x90\x80\x80", "bell\x07",
+                          "del\x7f", "\xc2\x85"})
+    EXPECT_FALSE(is_plain_text(bad)) << bad;
 }
