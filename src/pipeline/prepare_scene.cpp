@@ -43,13 +43,15 @@ std::string off_page_warning(const Scene& scene, const Camera& cam, const MeshGe
   if (lo.x >= -slack && lo.y >= -slack && hi.x <= cam.width + slack && hi.y <= cam.height + slack) return "";
   const double mm = scene.frame.mm_per_px;
   const PageOptions& page = scene.frame.page;
-  char buf[400];
-  std::snprintf(buf, sizeof buf,
-                "at %s the drawing is %.1f × %.1f mm and the %s %.1f × %.1f mm: parts of it fall off "
-                "(a smaller scale or a larger page fits it, or --fit-page without --scale)",
-                scale_text(page.scale).c_str(), (hi.x - lo.x) * mm, (hi.y - lo.y) * mm,
-                page.name.empty() ? "image is" : "printable area is", cam.width * mm, cam.height * mm);
-  return buf;
+  auto size = [](double w, double h) {  // "500.0 × 500.0 mm"; far past any paper, in 3 digits
+    char buf[96];
+    if (w < 1e6 && h < 1e6) std::snprintf(buf, sizeof buf, "%.1f × %.1f mm", w, h);
+    else std::snprintf(buf, sizeof buf, "%.3g × %.3g mm", w, h);
+    return std::string(buf);
+  };
+  return "at " + scale_text(page.scale) + " the drawing is " + size((hi.x - lo.x) * mm, (hi.y - lo.y) * mm) +
+         " and the " + (page.name.empty() ? "image is " : "printable area is ") + size(cam.width * mm, cam.height * mm) +
+         ": parts of it fall off (a smaller scale or a larger page fits it, or --fit-page without --scale)";
 }
 
 // The sheet's four views, each framed in its quarter of the image; the three orthographic
