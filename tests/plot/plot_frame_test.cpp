@@ -2,7 +2,6 @@
 // against the input's and greedy's, and the frame re-laid by pen.
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 
 #include "core/random.h"
@@ -121,9 +120,7 @@ TEST(plot, a_few_long_segments_do_not_crowd_the_grid) {
   const size_t n = paths.size();
   for (size_t i = 0; i < n; ++i) paths.push_back(paths[i]);
   for (int k = 0; k < 4; ++k) paths.push_back({{0.0, 250.0 * k}, {1e6, 250.0 * k + 3}});
-  const auto t0 = std::chrono::steady_clock::now();
-  const plot::Overlaps o = plot::remove_overlaps(paths);
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
+  const plot::Overlaps o = plot::remove_overlaps(paths);  // its time: tests/bench/plot_bench.cpp
   EXPECT_EQ(o.pieces, n);
   EXPECT_EQ(o.paths.size(), n + 4);
 }
@@ -191,12 +188,10 @@ TEST(plot, the_order_matches_the_optimum_of_a_small_line) {
   EXPECT_DOUBLE_EQ(o.travel_px, 81.0);
 }
 
-TEST(plot, the_order_is_deterministic_and_fast_on_many_paths) {
+TEST(plot, the_order_is_deterministic_on_many_paths) {
+  // Its time (no timing is asserted here): tests/bench/plot_bench.cpp.
   const std::vector<Polyline> paths = random_segments(99, 20000, 2000.0, 5.0);
-  const auto t0 = std::chrono::steady_clock::now();
   const plot::Ordered a = plot::order_paths(paths, V(0.0));
-  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  EXPECT_LT(s, 5.0);  // all pairs of 20 000 paths would be 4·10⁸ distance checks a pass
   EXPECT_LT(a.travel_px, 0.9 * a.travel_greedy_px);
   EXPECT_EQ(a.paths, plot::order_paths(paths, V(0.0)).paths);
 }
