@@ -4,7 +4,6 @@
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
 #include <cctype>
-#include <charconv>
 #include <cmath>
 #include <set>
 #include <string>
@@ -13,6 +12,7 @@
 #include "core/errors.h"
 #include "core/units.h"
 #include "export/draw_frame.h"
+#include "export/xml_text.h"
 
 namespace inkline {
 namespace {
@@ -38,38 +38,6 @@ std::vector<DrawnLayer> draw_and_finish(cairo_surface_t* surface, const Frame& f
   cairo_destroy(cr);
   check_cairo(st, path);
   return drawn;
-}
-
-// The shortest decimal that reads back as v, never in exponent form.
-std::string decimal(double v) {
-  char buf[400];
-  const std::to_chars_result r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed);
-  return std::string(buf, r.ptr);
-}
-
-// Text as XML character data or an attribute value: markup escaped, bytes that XML 1.0 or
-// UTF-8 do not allow (control characters, broken sequences) replaced by '?'.
-std::string xml_text(const std::string& s) {
-  std::string out;
-  for (size_t i = 0; i < s.size();) {
-    const unsigned char c = static_cast<unsigned char>(s[i]);
-    if (c < 0x80) {
-      if (c == '&') out += "&amp;";
-      else if (c == '<') out += "&lt;";
-      else if (c == '>') out += "&gt;";
-      else if (c == '"') out += "&quot;";
-      else if (c < 0x20 && c != '\t' && c != '\n') out += '?';
-      else out += char(c);
-      ++i;
-      continue;
-    }
-    const size_t n = c >= 0xf0 && c < 0xf5 ? 4 : c >= 0xe0 ? 3 : c >= 0xc2 && c < 0xe0 ? 2 : 0;
-    bool ok = n > 0 && i + n <= s.size();
-    for (size_t k = 1; ok && k < n; ++k) ok = (static_cast<unsigned char>(s[i + k]) & 0xc0) == 0x80;
-    if (ok) out.append(s, i, n), i += n;
-    else out += '?', ++i;
-  }
-  return out;
 }
 
 // A layer's name as an XML id: letters, digits, '-' and '_' kept, anything else '-'; one

@@ -5,7 +5,6 @@
 #include <cairo.h>
 #include <cctype>
 #include <cerrno>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -17,6 +16,7 @@
 #include "core/temp_file.h"
 #include "export/draw_frame.h"
 #include "export/encode_frame.h"
+#include "export/xml_text.h"
 #include "export/write_frame.h"
 
 namespace fs = std::filesystem;
@@ -115,25 +115,6 @@ class PdfWriter final : public Writer {
   cairo_surface_t* surface_ = nullptr;
 };
 
-// The shortest decimal that reads back as v, never in exponent form (SMIL clock values
-// and keyTimes have none).
-std::string decimal(double v) {
-  char buf[400];
-  const std::to_chars_result r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed);
-  return std::string(buf, r.ptr);
-}
-
-std::string escape_attribute(const std::string& v) {
-  std::string out;
-  for (const char c : v) {
-    if (c == '&') out += "&amp;";
-    else if (c == '<') out += "&lt;";
-    else if (c == '"') out += "&quot;";
-    else out += c;
-  }
-  return out;
-}
-
 struct StringWriter : pugi::xml_writer {
   std::string text;
   void write(const void* data, size_t size) override { text.append(static_cast<const char*>(data), size); }
@@ -202,7 +183,7 @@ class SvgWriter final : public Writer {
   static std::string header(pugi::xml_node root) {
     std::string h = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg";
     for (pugi::xml_attribute a : root.attributes())
-      h += std::string(" ") + a.name() + "=\"" + escape_attribute(a.value()) + "\"";
+      h += std::string(" ") + a.name() + "=\"" + xml_text(a.value()) + "\"";
     return h + ">\n";
   }
 
