@@ -17,6 +17,12 @@ std::vector<Stroke> Frame::strokes(LayerKind kind) const {
   return out;
 }
 
+void Frame::translate(glm::dvec2 offset) {
+  for (Layer& l : layers)
+    for (Stroke& s : l.strokes)
+      for (glm::dvec2& p : s.points) p += offset;
+}
+
 std::string layer_name(const char* what, uint32_t mesh, uint32_t meshes) {
   return meshes <= 1 ? std::string(what) : "mesh " + std::to_string(mesh + 1) + " " + what;
 }

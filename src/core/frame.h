@@ -59,6 +59,8 @@ struct Frame {
   Layer* find(LayerKind kind);
   /// Every stroke of the layers of a kind, in drawing order.
   std::vector<Stroke> strokes(LayerKind kind) const;
+  /// Moves every stroke's points by offset [output px].
+  void translate(glm::dvec2 offset);
 };
 
 /// The lines of a frame as its layers hold them (docs/design.md, "Layers"): one layer per

@@ -102,10 +102,7 @@ void place_on_paper(Frame& frame, const PageOptions& page) {
   frame.paper_width_mm = page.paper_width_mm;
   frame.paper_height_mm = page.paper_height_mm;
   frame.paper_in_inches = page.inches;
-  if (page.offset_px == glm::dvec2(0.0)) return;
-  for (Layer& l : frame.layers)
-    for (Stroke& s : l.strokes)
-      for (glm::dvec2& p : s.points) p += page.offset_px;
+  if (page.offset_px != glm::dvec2(0.0)) frame.translate(page.offset_px);
 }
 
 // Whether periodic strokes carry their phase from frame to frame (in a sequence).
@@ -118,6 +115,15 @@ bool carries_hatching(const FrameOptions& opt) { return opt.hatch.enabled && opt
 
 bool uses_particles(const FrameOptions& opt, const FrameState& state) {
   return state.sequence && carries_phase(opt);
+}
+
+void plot_in_place(Frame& frame, const PlotOptions& opt, FrameStats& st) {
+  Timer t;
+  PlotFrame plotted = plot_frame(frame, opt);
+  st.add_ms(plotted.ms);
+  st.add_ms("plot", t.ms());
+  for (const auto& [key, v] : plot_count_list(plotted.counts)) st.add_count("plot." + key, v);
+  frame = std::move(plotted.frame);
 }
 
 bool carries_state(const FrameOptions& opt) {
@@ -222,14 +228,7 @@ FrameResult render_frame(const MeshGeometry& g, const Camera& cam, const FrameOp
   if (opt.page.on_paper) place_on_paper(out.frame, opt.page);
 
   add_counts(st, g, detected, visible, linked);
-  if (opt.plot.enabled) {  // plotter mode: the finished frame re-laid for a pen plotter
-    t.restart();
-    PlotFrame plotted = plot_frame(out.frame, opt.plot);
-    st.add_ms(plotted.ms);
-    st.add_ms("plot", t.ms());
-    for (const auto& [key, v] : plot_count_list(plotted.counts)) st.add_count("plot." + key, v);
-    out.frame = std::move(plotted.frame);
-  }
+  if (opt.plot.enabled) plot_in_place(out.frame, opt.plot, st);
   out.segments = std::move(visible.segments);
   out.paths = std::move(linked.paths);
   return out;

@@ -35,6 +35,10 @@ bool uses_particles(const FrameOptions& opt, const FrameState& state);
 /// particles' phases, randomized detection's start): then they must be rendered in order.
 bool carries_state(const FrameOptions& opt);
 
+/// Plotter mode (--plotter) on a finished frame: the frame re-laid for a pen plotter
+/// (plot_frame), its timings and counts added to st as ms.plot* and counts.plot.* .
+void plot_in_place(Frame& frame, const PlotOptions& opt, FrameStats& st);
+
 /// Renders one frame of g seen by cam (near/far set) with the options opt, drawing with
 /// renderers, which must have been made from g for what opt needs (renderer_needs(opt);
 /// InternalError otherwise) and hold g as it is now (SceneRenderers::move_to). state: what

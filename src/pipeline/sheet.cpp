@@ -1,8 +1,5 @@
 #include "pipeline/sheet.h"
 
-#include "core/timer.h"
-#include "plot/plot_frame.h"
-
 namespace inkline {
 
 FrameResult render_sheet(const PreparedScene& prepared, const FrameOptions& opt, SceneRenderers& renderers,
@@ -18,10 +15,7 @@ FrameResult render_sheet(const PreparedScene& prepared, const FrameOptions& opt,
     o.page.offset_px = v.offset_px;  // render_frame puts its image there on the paper
     o.plot.enabled = false;          // the whole sheet is plotted below, a layer per pen
     FrameResult r = render_frame(prepared.geometry, v.camera, o, renderers, frame_number);
-    if (!opt.page.on_paper)  // no paper: the image is the sheet, moved here
-      for (Layer& l : r.frame.layers)
-        for (Stroke& s : l.strokes)
-          for (glm::dvec2& p : s.points) p += v.offset_px;
+    if (!opt.page.on_paper) r.frame.translate(v.offset_px);  // no paper: the image is the sheet, moved here
     out.frame.paper_width_mm = r.frame.paper_width_mm, out.frame.paper_height_mm = r.frame.paper_height_mm;
     out.frame.paper_in_inches = r.frame.paper_in_inches;
     for (Layer& l : r.frame.layers) {
@@ -31,14 +25,7 @@ FrameResult render_sheet(const PreparedScene& prepared, const FrameOptions& opt,
     for (const auto& [k, ms] : r.stats.ms) out.stats.add_ms(v.view + "." + k, ms);
     for (const auto& [k, n] : r.stats.counts) out.stats.add_count(v.view + "." + k, n);
   }
-  if (opt.plot.enabled) {  // plotter mode: the views' lines ordered together, pen by pen
-    Timer t;
-    PlotFrame plotted = plot_frame(out.frame, opt.plot);
-    out.stats.add_ms(plotted.ms);
-    out.stats.add_ms("plot", t.ms());
-    for (const auto& [key, v] : plot_count_list(plotted.counts)) out.stats.add_count("plot." + key, v);
-    out.frame = std::move(plotted.frame);
-  }
+  if (opt.plot.enabled) plot_in_place(out.frame, opt.plot, out.stats);  // the views ordered together, pen by pen
   return out;
 }
 

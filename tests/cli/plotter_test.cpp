@@ -74,7 +74,9 @@ Figures compare(const std::string& mesh, const std::string& extra, const std::st
   // another's line: the baseline draws that stretch twice, --plotter once and lifts the pen.
   const double cut = json_number(json, "paths_before", plot) - json_number(json, "strokes", plot);
   EXPECT_LE(double(f.plotter_strokes), double(f.baseline_strokes) + cut);
-  if (extra.empty()) EXPECT_LE(f.plotter_strokes, f.baseline_strokes);  // the plain centerlines
+  if (extra.empty()) {  // the plain centerlines: none
+    EXPECT_LE(f.plotter_strokes, f.baseline_strokes);
+  }
   EXPECT_EQ(inkline::test::collinear_overlaps(plotted), 0u);
   const CommandRun diff = run("diff --tol 0.5 a.svg b.svg", dir);
   EXPECT_EQ(diff.code, 0) << diff.output;
