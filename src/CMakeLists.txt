@@ -10,4 +10,7 @@ list(FILTER INKLINE_CORE_SOURCES EXCLUDE REGEX "/src/(cli|core)/")
 add_library(inkline_core STATIC ${INKLINE_CORE_SOURCES})
 target_link_libraries(inkline_core
   PUBLIC inkline_base OpenMeshCore
-  PRIVATE CGAL::CGAL pugixml::pugixml PkgConfig::OSMESA)
+  PRIVATE CGAL::CGAL pugixml::pugixml ${CMAKE_DL_LIBS})
+# OSMesa's headers only: libOSMesa is loaded at run time when a scene draws an OpenGL image
+# (src/raster/gl_api.h), so that no other command pays for loading it and LLVM.
+target_include_directories(inkline_core PRIVATE ${OSMESA_INCLUDE_DIRS})

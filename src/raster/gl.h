@@ -1,11 +1,8 @@
 #pragma once
 // The OpenGL helpers every pass shares: shader programs, framebuffers, the shadow-map depth
 // texture, readback into image-space rows, and the fixed state of an exact pass. GL and
-// OSMesa headers stay inside src/raster/.
-#define GL_GLEXT_PROTOTYPES 1
-#include <GL/osmesa.h>
-#include <GL/gl.h>
-#include <GL/glext.h>
+// OSMesa headers stay inside src/raster/; the functions are loaded at run time (gl_api.h).
+#include "raster/gl_api.h"
 
 #include <cstdint>
 #include <string>

@@ -14,6 +14,7 @@ struct GlContext::Impl {
 };
 
 GlContext::GlContext() : impl_(std::make_unique<Impl>()) {
+  load_gl_api();
   const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA,
                          OSMESA_DEPTH_BITS, 0,
                          OSMESA_STENCIL_BITS, 0,
