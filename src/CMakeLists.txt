@@ -2,7 +2,8 @@
 file(GLOB INKLINE_BASE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
 add_library(inkline_base STATIC ${INKLINE_BASE_SOURCES})
 target_include_directories(inkline_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(inkline_base PUBLIC glm::glm)
+find_package(Threads REQUIRED)
+target_link_libraries(inkline_base PUBLIC glm::glm Threads::Threads)
 
 # inkline_core: every stage of the frame pipeline. No Cairo here (docs/design.md).
 file(GLOB_RECURSE INKLINE_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)

@@ -116,6 +116,8 @@ Each option overrides the scene file's setting of the same name (inkline setting
               "inkline-out/NAME.svg, .pdf and .png)");
   out += wrap("  --stats FILE.json", "per-frame milliseconds of each stage and counts");
   out += wrap("  -q, --quiet", "do not print the paths written");
+  out += wrap("  --threads N", "threads the stages may use (default 0: one per core); the output "
+              "is the same for any N");
   return out;
 }
 
@@ -180,6 +182,11 @@ CliCommand parse_command_line(int argc, char** argv) {
       r.stats_path = value();
     } else if (a == "-q" || a == "--quiet") {
       r.quiet = true;
+    } else if (a == "--threads") {
+      const double n = parse_number(a, value());
+      if (n != std::floor(n) || n < 0 || n > limits::kMaxThreads)
+        bad(a, "must be a whole number from 0 (one per core) to " + std::to_string(limits::kMaxThreads));
+      r.threads = int(n);
     } else if (const Setting<Scene>* s = find_flag(a)) {
       const std::string v = s->type == SettingType::Bool ? "true" : value();
       s->set(scratch, v, complain_about(a));

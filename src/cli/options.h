@@ -1,7 +1,7 @@
 #pragma once
 // The command line: what to do, and the settings that override the scene. Every flag that
 // sets a scene setting comes from the settings table (scene/settings.h); the command line
-// adds only the input, the output files, --stats and --quiet.
+// adds only the input, the output files, --stats, --quiet and --threads.
 #include <string>
 #include <utility>
 #include <vector>
@@ -19,6 +19,7 @@ struct RenderArgs {
   std::vector<std::string> outputs;  // -o patterns; replace the scene's when given
   std::string stats_path;            // --stats FILE.json
   bool quiet = false;                // -q: do not print the paths written
+  int threads = 0;                   // --threads N: the stages' threads (0 = one per core)
 };
 
 struct CliCommand {

@@ -8,6 +8,7 @@
 
 #include "cli/progress.h"
 #include "core/errors.h"
+#include "core/parallel.h"
 #include "core/temp_file.h"
 #include "core/tolerances.h"
 #include "export/sequence_file.h"
@@ -312,6 +313,7 @@ Scene make_scene(const RenderArgs& args) {
 
 int render_command(const RenderArgs& args) {
   Timer total;
+  set_thread_count(args.threads);
   const Scene scene = make_scene(args);
   check_scene_outputs(scene, args);
   remove_stale_temporaries(targets_of(scene, args));

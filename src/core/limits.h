@@ -17,6 +17,8 @@ constexpr double kMinFovDeg = 1e-3;
 constexpr double kMaxIdScale = 64.0;
 /// Largest frame number of an animation, and most frames one run renders.
 constexpr int kMaxFrameNumber = 9999999;
+/// Most threads --threads asks for [threads].
+constexpr int kMaxThreads = 256;
 /// Largest --fps [frames per second].
 constexpr double kMaxFps = 1000.0;
 /// Largest scene file [bytes], and most elements it may hold.

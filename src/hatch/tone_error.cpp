@@ -4,11 +4,15 @@
 #include <cmath>
 
 #include "core/math.h"
+#include "core/parallel.h"
 #include "core/tolerances.h"
 #include "raster/silhouette_image.h"
 
 namespace inkline {
 namespace {
+
+// Fewer rows than this to a band are not worth a thread.
+constexpr size_t kMinRowsPerBand = 16;
 
 }  // namespace
 
@@ -56,25 +60,30 @@ std::vector<float> gaussian_blur(const std::vector<float>& img, int width, int h
   std::vector<double> k(size_t(2 * r + 1));
   for (int i = -r; i <= r; ++i) k[size_t(i + r)] = std::exp(-0.5 * i * i / (sigma * sigma));
   std::vector<float> tmp(img.size()), out(img.size());
-  // Rows, then columns.
-  for (int y = 0; y < height; ++y)
-    for (int x = 0; x < width; ++x) {
-      double s = 0.0, ws = 0.0;
-      for (int i = std::max(-r, -x); i <= std::min(r, width - 1 - x); ++i) {
-        s += k[size_t(i + r)] * img[size_t(y) * size_t(width) + size_t(x + i)];
-        ws += k[size_t(i + r)];
+  // Rows, then columns; every pixel on its own, so bands of rows run on the threads.
+  const Chunks bands = split_work(size_t(height), kMinRowsPerBand);
+  run_chunks(bands, [&](size_t band) {
+    for (int y = int(bands.begin(band)); y < int(bands.end(band)); ++y)
+      for (int x = 0; x < width; ++x) {
+        double s = 0.0, ws = 0.0;
+        for (int i = std::max(-r, -x); i <= std::min(r, width - 1 - x); ++i) {
+          s += k[size_t(i + r)] * img[size_t(y) * size_t(width) + size_t(x + i)];
+          ws += k[size_t(i + r)];
+        }
+        tmp[size_t(y) * size_t(width) + size_t(x)] = float(s / ws);
       }
-      tmp[size_t(y) * size_t(width) + size_t(x)] = float(s / ws);
-    }
-  for (int y = 0; y < height; ++y)
-    for (int x = 0; x < width; ++x) {
-      double s = 0.0, ws = 0.0;
-      for (int i = std::max(-r, -y); i <= std::min(r, height - 1 - y); ++i) {
-        s += k[size_t(i + r)] * tmp[size_t(y + i) * size_t(width) + size_t(x)];
-        ws += k[size_t(i + r)];
+  });
+  run_chunks(bands, [&](size_t band) {
+    for (int y = int(bands.begin(band)); y < int(bands.end(band)); ++y)
+      for (int x = 0; x < width; ++x) {
+        double s = 0.0, ws = 0.0;
+        for (int i = std::max(-r, -y); i <= std::min(r, height - 1 - y); ++i) {
+          s += k[size_t(i + r)] * tmp[size_t(y + i) * size_t(width) + size_t(x)];
+          ws += k[size_t(i + r)];
+        }
+        out[size_t(y) * size_t(width) + size_t(x)] = float(s / ws);
       }
-      out[size_t(y) * size_t(width) + size_t(x)] = float(s / ws);
-    }
+  });
   return out;
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/parallel.h"
 #include "core/tolerances.h"
 #include "geom/clip.h"
 #include "geom/predicates.h"
@@ -11,6 +12,9 @@ namespace inkline {
 namespace {
 
 using geom::Orientation;
+
+// Fewer feature edges than this to a chunk are not worth a thread (a few ms of work at most).
+constexpr size_t kMinEdgesPerChunk = 64;
 
 double cross2(glm::dvec2 a, glm::dvec2 b) { return a.x * b.y - a.y * b.x; }
 
@@ -132,7 +136,6 @@ std::vector<Segment> exact_visibility(const MeshGeometry& g, const Camera& cam,
                                       const std::vector<FeatureEdge>& features,
                                       const ExactVisibilityOptions& opt,
                                       ExactVisibilityStats* stats) {
-  std::vector<Segment> out;
   ExactVisibilityStats st;
   const glm::dmat4 vp = cam.view_projection();
   const double W = cam.width, H = cam.height;
@@ -149,136 +152,152 @@ std::vector<Segment> exact_visibility(const MeshGeometry& g, const Camera& cam,
   }
   std::sort(at_vertex.begin(), at_vertex.end());
 
-  std::vector<uint32_t> stamp(occ.face.size(), 0xffffffffu);
-  std::vector<uint32_t> cand;
-  std::vector<double> breaks;
-  for (size_t k = 0; k < features.size(); ++k) {
-    const MeshEdge& e = g.edges[features[k].edge];
-    const glm::dvec3 P0 = g.positions[e.v0], P1 = g.positions[e.v1];
-    const glm::dvec4 c0 = vp * glm::dvec4(P0, 1.0), c1 = vp * glm::dvec4(P1, 1.0);
+  // Each feature edge is decided on its own: chunks of them run on the threads, each with its
+  // own scratch, output and counts, joined in chunk order (the same result on any thread count).
+  const Chunks chunks = split_work(features.size(), kMinEdgesPerChunk);
+  std::vector<std::vector<Segment>> chunk_out(chunks.count);
+  std::vector<ExactVisibilityStats> chunk_st(chunks.count);
+  run_chunks(chunks, [&](size_t chunk) {
+    std::vector<Segment>& out = chunk_out[chunk];
+    ExactVisibilityStats& st = chunk_st[chunk];
+    std::vector<uint32_t> stamp(occ.face.size(), 0xffffffffu);
+    std::vector<uint32_t> cand;
+    std::vector<double> breaks;
+    for (size_t k = chunks.begin(chunk); k < chunks.end(chunk); ++k) {
+      const MeshEdge& e = g.edges[features[k].edge];
+      const glm::dvec3 P0 = g.positions[e.v0], P1 = g.positions[e.v1];
+      const glm::dvec4 c0 = vp * glm::dvec4(P0, 1.0), c1 = vp * glm::dvec4(P1, 1.0);
 
-    // Clip the edge to the near and far planes and the eye's front (geom::clip_edge), then
-    // to the image.
-    const std::optional<geom::ClippedEdge> clipped = geom::clip_edge(c0, c1, W, H);
-    if (!clipped) continue;
-    const geom::ClippedEdge& ce = *clipped;
-    const double t0 = ce.t0, t1 = ce.t1;
-    const glm::dvec3 p0 = ce.p0, p1 = ce.p1;
-    const glm::dvec2 A(p0), B(p1), AB = B - A;
-    const double len2 = glm::dot(AB, AB);
-    if (!(len2 > 0.0) || !std::isfinite(len2)) continue;  // seen end-on: no segment
-    double s0 = 0.0, s1 = 1.0;
-    if (!geom::clip_box(A, B, glm::dvec2(0.0), glm::dvec2(W, H), s0, s1)) continue;
-    if (std::sqrt(len2) * (s1 - s0) < tol::kExactMinLengthPx) continue;
+      // Clip the edge to the near and far planes and the eye's front (geom::clip_edge), then
+      // to the image.
+      const std::optional<geom::ClippedEdge> clipped = geom::clip_edge(c0, c1, W, H);
+      if (!clipped) continue;
+      const geom::ClippedEdge& ce = *clipped;
+      const double t0 = ce.t0, t1 = ce.t1;
+      const glm::dvec3 p0 = ce.p0, p1 = ce.p1;
+      const glm::dvec2 A(p0), B(p1), AB = B - A;
+      const double len2 = glm::dot(AB, AB);
+      if (!(len2 > 0.0) || !std::isfinite(len2)) continue;  // seen end-on: no segment
+      double s0 = 0.0, s1 = 1.0;
+      if (!geom::clip_box(A, B, glm::dvec2(0.0), glm::dvec2(W, H), s0, s1)) continue;
+      if (std::sqrt(len2) * (s1 - s0) < tol::kExactMinLengthPx) continue;
 
-    // Screen parameter s -> edge parameter t (perspective-correct), and back.
-    auto edge_t = [&](double s) { return ce.edge_t(s); };
-    auto screen_s = [&](double t) { return ce.screen_s(t); };
+      // Screen parameter s -> edge parameter t (perspective-correct), and back.
+      auto edge_t = [&](double s) { return ce.edge_t(s); };
+      auto screen_s = [&](double t) { return ce.screen_s(t); };
 
-    // Candidate occluders: the polygons in the cells under the edge's bounding box.
-    const glm::dvec2 ea = A + AB * s0, eb = A + AB * s1;
-    cand.clear();
-    for (int y = occ.cy(std::min(ea.y, eb.y)); y <= occ.cy(std::max(ea.y, eb.y)); ++y)
-      for (int x = occ.cx(std::min(ea.x, eb.x)); x <= occ.cx(std::max(ea.x, eb.x)); ++x) {
-        const size_t c = size_t(y) * occ.gx + x;
-        for (uint32_t i = occ.cell_start[c]; i < occ.cell_start[c + 1]; ++i) {
-          const uint32_t p = occ.cell_items[i];
-          if (stamp[p] == k) continue;
-          stamp[p] = uint32_t(k);
-          const uint32_t f = occ.face[p];
-          if (f == e.f0 || f == e.f1) continue;  // the edge's own faces
-          if (occ.hi[p].x < std::min(ea.x, eb.x) || occ.lo[p].x > std::max(ea.x, eb.x) ||
-              occ.hi[p].y < std::min(ea.y, eb.y) || occ.lo[p].y > std::max(ea.y, eb.y))
-            continue;
-          cand.push_back(p);
-        }
-      }
-    st.candidate_tests += cand.size();
-
-    // Split where the edge crosses a candidate's boundary or pierces its plane.
-    breaks.assign({s0, s1});
-    auto add = [&](double s) {
-      if (s > s0 && s < s1) breaks.push_back(s);
-    };
-    auto along = [&](glm::dvec2 c) { return glm::dot(c - A, AB) / len2; };
-    for (uint32_t p : cand) {
-      const uint32_t b = occ.start[p], en = occ.start[p + 1];
-      for (uint32_t i = b; i < en; ++i) {
-        const glm::dvec2 c = occ.verts[i], d = occ.verts[i + 1 == en ? b : i + 1];
-        if (!geom::segments_intersect(A, B, c, d)) continue;
-        const Orientation oc = geom::orient2d(A, B, c), od = geom::orient2d(A, B, d);
-        if (oc == Orientation::Collinear) add(along(c));
-        if (od == Orientation::Collinear) add(along(d));
-        if (oc != Orientation::Collinear && od != Orientation::Collinear)
-          add(cross2(c - A, d - c) / cross2(AB, d - c));
-      }
-      const uint32_t f = occ.face[p];
-      const glm::dvec3 n = g.face_normals[f], v = g.positions[g.faces[f][0]];
-      const double d0 = glm::dot(n, P0 - v), d1 = glm::dot(n, P1 - v);
-      if ((d0 < 0) != (d1 < 0) && d0 != d1) {
-        const double t = d0 / (d0 - d1);
-        if (t > t0 && t < t1) add(screen_s(t));
-      }
-    }
-    std::sort(breaks.begin(), breaks.end());
-    breaks.erase(std::unique(breaks.begin(), breaks.end()), breaks.end());
-
-    // Decide each piece by a depth test at its midpoint.
-    auto hidden_at = [&](double s) {
-      const glm::dvec2 m = A + AB * s;
-      const glm::dvec3 P = P0 + (P1 - P0) * edge_t(s);
-      for (uint32_t p : cand) {
-        if (!strictly_inside(occ, p, m)) continue;
-        const uint32_t f = occ.face[p];
-        const glm::dvec3 n = g.face_normals[f], v = g.positions[g.faces[f][0]];
-        if (cam.orthographic) {
-          const double den = glm::dot(n, view_dir);
-          if (den != 0.0 && glm::dot(n, P - v) / den > ortho_eps) return true;
-        } else {
-          const glm::dvec3 D = P - cam.eye;
-          const double den = glm::dot(n, D);
-          if (den != 0.0) {
-            const double lambda = glm::dot(n, v - cam.eye) / den;
-            if (lambda > 0.0 && lambda < 1.0 - tol::kExactDepthRel) return true;
+      // Candidate occluders: the polygons in the cells under the edge's bounding box.
+      const glm::dvec2 ea = A + AB * s0, eb = A + AB * s1;
+      cand.clear();
+      for (int y = occ.cy(std::min(ea.y, eb.y)); y <= occ.cy(std::max(ea.y, eb.y)); ++y)
+        for (int x = occ.cx(std::min(ea.x, eb.x)); x <= occ.cx(std::max(ea.x, eb.x)); ++x) {
+          const size_t c = size_t(y) * occ.gx + x;
+          for (uint32_t i = occ.cell_start[c]; i < occ.cell_start[c + 1]; ++i) {
+            const uint32_t p = occ.cell_items[i];
+            if (stamp[p] == k) continue;
+            stamp[p] = uint32_t(k);
+            const uint32_t f = occ.face[p];
+            if (f == e.f0 || f == e.f1) continue;  // the edge's own faces
+            if (occ.hi[p].x < std::min(ea.x, eb.x) || occ.lo[p].x > std::max(ea.x, eb.x) ||
+                occ.hi[p].y < std::min(ea.y, eb.y) || occ.lo[p].y > std::max(ea.y, eb.y))
+              continue;
+            cand.push_back(p);
           }
         }
-      }
-      return false;
-    };
+      st.candidate_tests += cand.size();
 
-    auto emit = [&](double sa, double sb) {
-      if (std::sqrt(len2) * (sb - sa) < tol::kExactMinLengthPx) return;
-      Segment seg;
-      seg.a = A + AB * sa;
-      seg.b = A + AB * sb;
-      seg.za = p0.z + (p1.z - p0.z) * sa;
-      seg.zb = p0.z + (p1.z - p0.z) * sb;
-      seg.ta = edge_t(sa);
-      seg.tb = edge_t(sb);
-      seg.edge = features[k].edge;
-      seg.kind = features[k].kind;
-      for (uint32_t vtx : {e.v0, e.v1}) {
-        auto it = std::lower_bound(at_vertex.begin(), at_vertex.end(), std::make_pair(vtx, 0u));
-        for (; it != at_vertex.end() && it->first == vtx; ++it)
-          if (it->second != seg.edge) seg.neighbours.push_back(it->second);
+      // Split where the edge crosses a candidate's boundary or pierces its plane.
+      breaks.assign({s0, s1});
+      auto add = [&](double s) {
+        if (s > s0 && s < s1) breaks.push_back(s);
+      };
+      auto along = [&](glm::dvec2 c) { return glm::dot(c - A, AB) / len2; };
+      for (uint32_t p : cand) {
+        const uint32_t b = occ.start[p], en = occ.start[p + 1];
+        for (uint32_t i = b; i < en; ++i) {
+          const glm::dvec2 c = occ.verts[i], d = occ.verts[i + 1 == en ? b : i + 1];
+          if (!geom::segments_intersect(A, B, c, d)) continue;
+          const Orientation oc = geom::orient2d(A, B, c), od = geom::orient2d(A, B, d);
+          if (oc == Orientation::Collinear) add(along(c));
+          if (od == Orientation::Collinear) add(along(d));
+          if (oc != Orientation::Collinear && od != Orientation::Collinear)
+            add(cross2(c - A, d - c) / cross2(AB, d - c));
+        }
+        const uint32_t f = occ.face[p];
+        const glm::dvec3 n = g.face_normals[f], v = g.positions[g.faces[f][0]];
+        const double d0 = glm::dot(n, P0 - v), d1 = glm::dot(n, P1 - v);
+        if ((d0 < 0) != (d1 < 0) && d0 != d1) {
+          const double t = d0 / (d0 - d1);
+          if (t > t0 && t < t1) add(screen_s(t));
+        }
       }
-      std::sort(seg.neighbours.begin(), seg.neighbours.end());
-      seg.neighbours.erase(std::unique(seg.neighbours.begin(), seg.neighbours.end()),
-                           seg.neighbours.end());
-      out.push_back(std::move(seg));
-    };
+      std::sort(breaks.begin(), breaks.end());
+      breaks.erase(std::unique(breaks.begin(), breaks.end()), breaks.end());
 
-    double run_start = -1.0;
-    for (size_t i = 0; i + 1 < breaks.size(); ++i) {
-      ++st.intervals;
-      const bool vis = !hidden_at(0.5 * (breaks[i] + breaks[i + 1]));
-      if (vis && run_start < 0) run_start = breaks[i];
-      if (!vis && run_start >= 0) {
-        emit(run_start, breaks[i]);
-        run_start = -1.0;
+      // Decide each piece by a depth test at its midpoint.
+      auto hidden_at = [&](double s) {
+        const glm::dvec2 m = A + AB * s;
+        const glm::dvec3 P = P0 + (P1 - P0) * edge_t(s);
+        for (uint32_t p : cand) {
+          if (!strictly_inside(occ, p, m)) continue;
+          const uint32_t f = occ.face[p];
+          const glm::dvec3 n = g.face_normals[f], v = g.positions[g.faces[f][0]];
+          if (cam.orthographic) {
+            const double den = glm::dot(n, view_dir);
+            if (den != 0.0 && glm::dot(n, P - v) / den > ortho_eps) return true;
+          } else {
+            const glm::dvec3 D = P - cam.eye;
+            const double den = glm::dot(n, D);
+            if (den != 0.0) {
+              const double lambda = glm::dot(n, v - cam.eye) / den;
+              if (lambda > 0.0 && lambda < 1.0 - tol::kExactDepthRel) return true;
+            }
+          }
+        }
+        return false;
+      };
+
+      auto emit = [&](double sa, double sb) {
+        if (std::sqrt(len2) * (sb - sa) < tol::kExactMinLengthPx) return;
+        Segment seg;
+        seg.a = A + AB * sa;
+        seg.b = A + AB * sb;
+        seg.za = p0.z + (p1.z - p0.z) * sa;
+        seg.zb = p0.z + (p1.z - p0.z) * sb;
+        seg.ta = edge_t(sa);
+        seg.tb = edge_t(sb);
+        seg.edge = features[k].edge;
+        seg.kind = features[k].kind;
+        for (uint32_t vtx : {e.v0, e.v1}) {
+          auto it = std::lower_bound(at_vertex.begin(), at_vertex.end(), std::make_pair(vtx, 0u));
+          for (; it != at_vertex.end() && it->first == vtx; ++it)
+            if (it->second != seg.edge) seg.neighbours.push_back(it->second);
+        }
+        std::sort(seg.neighbours.begin(), seg.neighbours.end());
+        seg.neighbours.erase(std::unique(seg.neighbours.begin(), seg.neighbours.end()),
+                             seg.neighbours.end());
+        out.push_back(std::move(seg));
+      };
+
+      double run_start = -1.0;
+      for (size_t i = 0; i + 1 < breaks.size(); ++i) {
+        ++st.intervals;
+        const bool vis = !hidden_at(0.5 * (breaks[i] + breaks[i + 1]));
+        if (vis && run_start < 0) run_start = breaks[i];
+        if (!vis && run_start >= 0) {
+          emit(run_start, breaks[i]);
+          run_start = -1.0;
+        }
       }
+      if (run_start >= 0) emit(run_start, breaks.back());
     }
-    if (run_start >= 0) emit(run_start, breaks.back());
+  });
+  std::vector<Segment> out;
+  for (size_t c = 0; c < chunks.count; ++c) {
+    out.insert(out.end(), std::make_move_iterator(chunk_out[c].begin()),
+               std::make_move_iterator(chunk_out[c].end()));
+    st.candidate_tests += chunk_st[c].candidate_tests;
+    st.intervals += chunk_st[c].intervals;
   }
   if (stats) *stats = st;
   return out;
