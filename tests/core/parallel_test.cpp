@@ -41,7 +41,9 @@ TEST(parallel, chunks_cover_every_item_once_and_in_order) {
       EXPECT_EQ(c.begin(0), 0u);
       EXPECT_EQ(c.end(c.count - 1), n);
       for (size_t i = 0; i + 1 < c.count; ++i) EXPECT_EQ(c.end(i), c.begin(i + 1));
-      if (threads == 1 || n < 20) EXPECT_EQ(c.count, 1u) << "no thread for little work";
+      if (threads == 1 || n < 20) {
+        EXPECT_EQ(c.count, 1u) << "no thread for little work";
+      }
       for (size_t i = 0; i < c.count && c.count > 1; ++i) EXPECT_GE(c.end(i) - c.begin(i), 10u);
     }
   }
