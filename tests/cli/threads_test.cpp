@@ -51,6 +51,12 @@ TEST(threads, exact_visibility_writes_the_same_files_on_any_thread_count) {
       "exact", "render '" + kMeshes + "armadillo.off' --fit --size 1024x1024 --visibility exact");
 }
 
+TEST(threads, id_image_visibility_writes_the_same_files_on_any_thread_count) {
+  if (!fs::exists(kMeshes + "armadillo.off")) GTEST_SKIP() << "run ./setup.sh build";
+  expect_same_files_for_any_thread_count(
+      "id", "render '" + kMeshes + "armadillo.off' --fit --size 2048x2048");
+}
+
 TEST(threads, hatching_writes_the_same_files_on_any_thread_count) {
   if (!fs::exists(kMeshes + "triceratops.off")) GTEST_SKIP() << "run ./setup.sh build";
   expect_same_files_for_any_thread_count(
