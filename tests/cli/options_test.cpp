@@ -95,7 +95,7 @@ TEST(options, a_bad_value_gets_the_same_words_from_both) {
 TEST(options, help_agrees_with_the_settings_table) {
   const std::string help = render_help();
   const Scene defaults;
-  std::set<std::string> table_flags = {"-o", "--output", "--stats", "-q", "--quiet", "--help"};
+  std::set<std::string> table_flags = {"-o", "--output", "--stats", "-q", "--quiet", "--threads", "--help"};
   for (const Setting<Scene>& s : scene_settings()) {
     if (s.flag.empty()) continue;
     SCOPED_TRACE(s.flag);
