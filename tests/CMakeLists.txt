@@ -28,6 +28,10 @@ target_include_directories(exact-reference PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} $
 target_link_libraries(exact-reference PRIVATE inkline_core inkline_export pugixml::pugixml)
 add_dependencies(inkline_tests exact-reference)
 
+# make-mesh: a closed test mesh of about N triangles as OFF, binary PLY and binary STL (the
+# loading benchmarks and docs/performance.md "Loading large meshes"; files go to build/).
+add_executable(make-mesh tools/make_mesh.cpp)
+
 gtest_discover_tests(inkline_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 
 if(INKLINE_BUILD_BENCHMARKS)

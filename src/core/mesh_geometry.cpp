@@ -22,6 +22,37 @@ auto sharper(const MeshGeometry& g) {
   };
 }
 
+// The edges first .. end-1 in sharper(g)'s order, by a stable LSD radix sort of each key's
+// bits from the edges in index order (so ties stay by index): linear, where std::sort with
+// sharper() took most of loading a million-face mesh (and a deforming mesh sorts its edges
+// every frame: about a quarter of std::sort's time on the 28 000 edges of a 96 × 96 wave).
+std::vector<uint32_t> sharpness_order(const MeshGeometry& g, size_t first, size_t end) {
+  const size_t n = end - first;
+  std::vector<uint64_t> key(n);
+  std::vector<uint32_t> order(n), next(n);
+  for (size_t i = 0; i < n; ++i) {
+    double k = sharpness_key(g.edges[first + i]);
+    if (k == 0.0) k = 0.0;  // -0 and +0 are one key, as sharper() has it
+    const uint64_t bits = std::bit_cast<uint64_t>(k), sign = uint64_t(1) << 63;
+    key[i] = bits & sign ? ~bits : bits | sign;  // unsigned order = the doubles' order
+    order[i] = uint32_t(i);
+  }
+  constexpr int kDigitBits = 11;
+  constexpr uint64_t kDigitMask = (uint64_t(1) << kDigitBits) - 1;
+  std::vector<uint32_t> start(size_t(1) << kDigitBits);
+  for (int shift = 0; shift < 64 && n > 0; shift += kDigitBits) {
+    std::fill(start.begin(), start.end(), 0u);
+    for (size_t i = 0; i < n; ++i) ++start[(key[i] >> shift) & kDigitMask];
+    if (start[(key[0] >> shift) & kDigitMask] == n) continue;  // one digit for all: in order
+    uint32_t sum = 0;
+    for (uint32_t& c : start) sum += std::exchange(c, sum);
+    for (uint32_t i : order) next[start[(key[i] >> shift) & kDigitMask]++] = i;
+    order.swap(next);
+  }
+  for (uint32_t& i : order) i += uint32_t(first);
+  return order;
+}
+
 // Adds the vertices from fv and the edges from fe to x, complete before them; false when a
 // new edge touches an old vertex (x is then left incomplete).
 bool extend(EdgeIndex& x, const MeshGeometry& g, size_t fv, size_t fe) {
@@ -41,8 +72,8 @@ bool extend(EdgeIndex& x, const MeshGeometry& g, size_t fv, size_t fe) {
     x.vertex_edges[next[g.edges[e].v1 - fv]++] = uint32_t(e);
   }
   const size_t old = x.by_sharpness.size();
-  for (size_t e = fe; e < ne; ++e) x.by_sharpness.push_back(uint32_t(e));
-  std::sort(x.by_sharpness.begin() + old, x.by_sharpness.end(), sharper(g));
+  const std::vector<uint32_t> added = sharpness_order(g, fe, ne);
+  x.by_sharpness.insert(x.by_sharpness.end(), added.begin(), added.end());
   std::inplace_merge(x.by_sharpness.begin(), x.by_sharpness.begin() + old, x.by_sharpness.end(), sharper(g));
   return true;
 }
@@ -67,33 +98,9 @@ void extend_edge_index(MeshGeometry& g, size_t first_vertex, size_t first_edge) 
 }
 
 void sort_by_sharpness(MeshGeometry& g) {
-  // sharper(g)'s order by a stable LSD radix sort of each key's bits, from the edges in
-  // index order (so ties stay by index): a deforming mesh sorts its edges every frame, and
-  // this takes about a quarter of std::sort's time on the 28 000 edges of a 96 × 96 wave.
   const size_t n = g.edges.size();
   if (n == 0 || g.edge_index.by_sharpness.size() != n) return;  // nothing, or no index, to sort
-  std::vector<uint64_t> key(n);
-  std::vector<uint32_t> order(n), next(n);
-  for (size_t e = 0; e < n; ++e) {
-    double k = sharpness_key(g.edges[e]);
-    if (k == 0.0) k = 0.0;  // -0 and +0 are one key, as sharper() has it
-    const uint64_t bits = std::bit_cast<uint64_t>(k), sign = uint64_t(1) << 63;
-    key[e] = bits & sign ? ~bits : bits | sign;  // unsigned order = the doubles' order
-    order[e] = uint32_t(e);
-  }
-  constexpr int kDigitBits = 11;
-  constexpr uint64_t kDigitMask = (uint64_t(1) << kDigitBits) - 1;
-  std::vector<uint32_t> start(size_t(1) << kDigitBits);
-  for (int shift = 0; shift < 64; shift += kDigitBits) {
-    std::fill(start.begin(), start.end(), 0u);
-    for (size_t e = 0; e < n; ++e) ++start[(key[e] >> shift) & kDigitMask];
-    if (start[(key[0] >> shift) & kDigitMask] == n) continue;  // one digit for all: in order
-    uint32_t sum = 0;
-    for (uint32_t& c : start) sum += std::exchange(c, sum);
-    for (uint32_t e : order) next[start[(key[e] >> shift) & kDigitMask]++] = e;
-    order.swap(next);
-  }
-  g.edge_index.by_sharpness = std::move(order);
+  g.edge_index.by_sharpness = sharpness_order(g, 0, n);
 }
 
 }  // namespace inkline

@@ -24,10 +24,11 @@ constexpr int kOutlineRounds = 6;
 
 // A scene mesh as loaded: from its file, or made in code (a wave at t = 0: what a still
 // draws and what a sequence deforms from).
-LoadedMesh load_scene_mesh(const SceneMesh& sm) {
-  if (sm.procedural != "wave") return load_mesh(sm.file);
-  LoadedMesh out{make_wave(sm.wave, 0.0), {}};
-  out.report.faces_in_file = out.mesh.n_faces();
+// Plain data (load_mesh_soup): OpenMesh's half-edges only while loading needs them.
+LoadedSoup load_scene_mesh(const SceneMesh& sm) {
+  if (sm.procedural != "wave") return load_mesh_soup(sm.file);
+  LoadedSoup out{soup_of(make_wave(sm.wave, 0.0)), {}};
+  out.report.faces_in_file = out.soup.n_faces();
   return out;
 }
 
@@ -146,17 +147,17 @@ PreparedScene prepare_scene(const Scene& scene) {
   PreparedScene out;
   for (size_t i = 0; i < scene.meshes.size(); ++i) {
     const SceneMesh& sm = scene.meshes[i];
-    LoadedMesh loaded = load_scene_mesh(sm);
+    LoadedSoup loaded = load_scene_mesh(sm);
     out.faces_in_files += loaded.report.faces_in_file;
     out.degenerate_faces += loaded.report.degenerate_faces;
     out.non_manifold_faces += loaded.report.non_manifold_faces;
     out.bad_index_faces += loaded.report.bad_index_faces;
     out.too_few_corners_faces += loaded.report.too_few_corners_faces;
     out.repeated_vertex_faces += loaded.report.repeated_vertex_faces;
-    const glm::dmat4 to_world = sm.fit ? sm.transform * fit_transform(loaded.mesh) : sm.transform;
+    const glm::dmat4 to_world = sm.fit ? sm.transform * fit_transform(loaded.soup) : sm.transform;
     if (sm.procedural == "wave")  // re-made at each frame's time (scene_shape.h)
       out.deforming.push_back({uint32_t(i), uint32_t(out.geometry.positions.size()), to_world, sm.wave});
-    append_geometry(out.geometry, loaded.mesh, to_world, uint32_t(i));
+    append_geometry(out.geometry, loaded.soup, to_world, uint32_t(i));
   }
   if (out.geometry.n_faces() == 0)
     throw InputError(scene.source, "nothing to draw: the scene has no (non-degenerate) faces");

@@ -1,31 +1,30 @@
 #include "scene/build_geometry.h"
 
 #include <algorithm>
+#include <limits>
 
 #include <glm/gtc/matrix_transform.hpp>
+
+#include "scene/load_mesh.h"
 
 namespace inkline {
 namespace {
 
-glm::dvec3 to_glm(const Mesh::Point& p) { return {p[0], p[1], p[2]}; }
-
 // The face's corners in the winding order that keeps the outward normal after to_world.
-glm::uvec3 corners(const Mesh& mesh, Mesh::FaceHandle fh, uint32_t base, bool flip) {
-  glm::uvec3 c;
-  int k = 0;
-  for (auto vh : mesh.fv_range(fh)) c[k++] = base + uint32_t(vh.idx());
+glm::uvec3 corners(const glm::uvec3& face, uint32_t base, bool flip) {
+  glm::uvec3 c = face + glm::uvec3(base);
   if (flip) std::swap(c[1], c[2]);
   return c;
 }
 
 }  // namespace
 
-glm::dmat4 fit_transform(const Mesh& mesh) {
-  if (mesh.n_vertices() == 0) return glm::dmat4(1.0);
+glm::dmat4 fit_transform(const MeshSoup& mesh) {
+  if (mesh.positions.empty()) return glm::dmat4(1.0);
   glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-lo);
-  for (auto vh : mesh.vertices()) {
-    lo = glm::min(lo, to_glm(mesh.point(vh)));
-    hi = glm::max(hi, to_glm(mesh.point(vh)));
+  for (const glm::dvec3& p : mesh.positions) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
   }
   const glm::dvec3 size = hi - lo;
   const double largest = std::max({size.x, size.y, size.z});
@@ -34,25 +33,28 @@ glm::dmat4 fit_transform(const Mesh& mesh) {
          glm::translate(glm::dmat4(1.0), -(lo + hi) * 0.5);
 }
 
-void append_geometry(MeshGeometry& g, const Mesh& mesh, const glm::dmat4& to_world,
+glm::dmat4 fit_transform(const Mesh& mesh) {
+  MeshSoup points;
+  points.positions.reserve(mesh.n_vertices());
+  for (auto vh : mesh.vertices()) {
+    const Mesh::Point& p = mesh.point(vh);
+    points.positions.emplace_back(p[0], p[1], p[2]);
+  }
+  return fit_transform(points);
+}
+
+void append_geometry(MeshGeometry& g, const MeshSoup& mesh, const glm::dmat4& to_world,
                      uint32_t mesh_index) {
   const uint32_t vbase = uint32_t(g.positions.size());
   const size_t first_edge = g.edges.size();
   const bool flip = glm::determinant(glm::dmat3(to_world)) < 0.0;
-  OpenMesh::FPropHandleT<bool> degenerate_prop;
-  const bool has_degenerate = mesh.get_property_handle(degenerate_prop, "inkline:degenerate");
-  auto is_degenerate = [&](Mesh::FaceHandle fh) {
-    return has_degenerate && mesh.property(degenerate_prop, fh);
-  };
-  auto is_non_manifold = [&](Mesh::FaceHandle fh) {
-    return mesh.has_face_status() && mesh.status(fh).fixed_nonmanifold();
-  };
 
   // Vertices, transformed; the bounding box grows with them.
   const bool first = g.positions.empty();
-  for (auto vh : mesh.vertices()) {
-    const glm::dvec3 p = glm::dvec3(to_world * glm::dvec4(to_glm(mesh.point(vh)), 1.0));
-    if (first && vh.idx() == 0) g.bbox_min = g.bbox_max = p;
+  g.positions.reserve(g.positions.size() + mesh.positions.size());
+  for (size_t v = 0; v < mesh.positions.size(); ++v) {
+    const glm::dvec3 p = glm::dvec3(to_world * glm::dvec4(mesh.positions[v], 1.0));
+    if (first && v == 0) g.bbox_min = g.bbox_max = p;
     g.bbox_min = glm::min(g.bbox_min, p);
     g.bbox_max = glm::max(g.bbox_max, p);
     g.positions.push_back(p);
@@ -60,38 +62,47 @@ void append_geometry(MeshGeometry& g, const Mesh& mesh, const glm::dmat4& to_wor
 
   // Faces: degenerate ones left out; the others keep their normals.
   std::vector<uint32_t> face_index(mesh.n_faces(), MeshEdge::kNoFace);
-  for (auto fh : mesh.faces()) {
-    if (is_degenerate(fh)) continue;
-    const glm::uvec3 c = corners(mesh, fh, vbase, flip);
+  const size_t kept_before = g.faces.size();
+  size_t kept = 0;
+  for (const uint8_t flags : mesh.face_flags) kept += (flags & kFaceDegenerate) ? 0 : 1;
+  g.faces.reserve(kept_before + kept);
+  g.face_normals.reserve(kept_before + kept);
+  g.face_mesh.reserve(kept_before + kept);
+  for (size_t f = 0; f < mesh.n_faces(); ++f) {
+    if (mesh.face_flags[f] & kFaceDegenerate) continue;
+    const glm::uvec3 c = corners(mesh.faces[f], vbase, flip);
     const glm::dvec3 n = glm::cross(g.positions[c[1]] - g.positions[c[0]],
                                     g.positions[c[2]] - g.positions[c[0]]);
     const double len = glm::length(n);
     if (!(len > 0.0)) continue;  // collapsed by the transform (e.g. a zero scale)
-    face_index[fh.idx()] = uint32_t(g.faces.size());
+    face_index[f] = uint32_t(g.faces.size());
     g.faces.push_back(c);
     g.face_normals.push_back(n / len);
     g.face_mesh.push_back(mesh_index);
   }
 
   // Edges between faces that line detection may use.
-  for (auto eh : mesh.edges()) {
-    const auto h0 = mesh.halfedge_handle(eh, 0), h1 = mesh.halfedge_handle(eh, 1);
-    const auto fa = mesh.face_handle(h0), fb = mesh.face_handle(h1);
+  g.edges.reserve(g.edges.size() + mesh.edges.size());
+  g.edge_mesh.reserve(g.edge_mesh.size() + mesh.edges.size());
+  for (const SoupEdge& se : mesh.edges) {
+    const uint32_t fa = se.f0, fb = se.f1;
     bool usable = true;
-    for (auto fh : {fa, fb}) {
-      if (!fh.is_valid()) continue;
-      if (is_non_manifold(fh) || face_index[fh.idx()] == MeshEdge::kNoFace) usable = false;
+    for (const uint32_t f : {fa, fb}) {
+      if (f == SoupEdge::kNoFace) continue;
+      if ((mesh.face_flags[f] & kFaceNonManifold) || face_index[f] == MeshEdge::kNoFace)
+        usable = false;
     }
-    if (!usable || (!fa.is_valid() && !fb.is_valid())) continue;
-    // f0 is the face whose (world-space) boundary runs v0 -> v1.
-    const auto h = fa.is_valid() ? h0 : h1;
+    if (!usable || (fa == SoupEdge::kNoFace && fb == SoupEdge::kNoFace)) continue;
+    // f0 is the face whose (world-space) boundary runs v0 -> v1: half-edge 0's face if it
+    // has one, else half-edge 1's (which runs v1 -> v0, and has no face opposite).
+    const bool h0 = fa != SoupEdge::kNoFace;
     MeshEdge e;
-    e.v0 = vbase + uint32_t(mesh.from_vertex_handle(h).idx());
-    e.v1 = vbase + uint32_t(mesh.to_vertex_handle(h).idx());
+    e.v0 = vbase + (h0 ? se.v0 : se.v1);
+    e.v1 = vbase + (h0 ? se.v1 : se.v0);
     if (flip) std::swap(e.v0, e.v1);  // the corners were swapped too
-    const auto f_other = mesh.opposite_face_handle(h);
-    e.f0 = face_index[mesh.face_handle(h).idx()];
-    e.f1 = f_other.is_valid() ? face_index[f_other.idx()] : MeshEdge::kNoFace;
+    e.f0 = face_index[h0 ? fa : fb];
+    const uint32_t other = h0 ? fb : SoupEdge::kNoFace;
+    e.f1 = other != SoupEdge::kNoFace ? face_index[other] : MeshEdge::kNoFace;
     e.normal_cos = e.f1 == MeshEdge::kNoFace
                        ? 1.0
                        : glm::dot(g.face_normals[e.f0], g.face_normals[e.f1]);
@@ -99,6 +110,11 @@ void append_geometry(MeshGeometry& g, const Mesh& mesh, const glm::dmat4& to_wor
     g.edge_mesh.push_back(mesh_index);
   }
   extend_edge_index(g, vbase, first_edge);  // the edges around each vertex, by sharpness
+}
+
+void append_geometry(MeshGeometry& g, const Mesh& mesh, const glm::dmat4& to_world,
+                     uint32_t mesh_index) {
+  append_geometry(g, soup_of(mesh), to_world, mesh_index);
 }
 
 }  // namespace inkline

@@ -1,21 +1,28 @@
 #pragma once
-// From loaded OpenMesh meshes to the plain world-space MeshGeometry the stages consume.
+// From loaded meshes (plain MeshSoup, or OpenMesh meshes) to the plain world-space
+// MeshGeometry the stages consume.
 #include <glm/glm.hpp>
 
-#include "scene/mesh.h"
 #include "core/mesh_geometry.h"
+#include "scene/mesh.h"
+#include "scene/mesh_soup.h"
 
 namespace inkline {
 
 /// docs/design.md "Fit": moves the bounding-box centre to the origin and scales uniformly so
 /// that the largest bounding-box side is 1. A mesh whose box is a point is only moved.
+glm::dmat4 fit_transform(const MeshSoup& mesh);
 glm::dmat4 fit_transform(const Mesh& mesh);
 
 /// Appends a mesh, transformed by to_world, to g (its faces, normals and edges), tagging
-/// them with mesh_index. Faces marked "inkline:degenerate" are left out; faces OpenMesh
-/// marked non-manifold are kept as occluders but their edges are left out, as are edges
-/// that touch a left-out face (never reported as borders). A transform with negative
-/// determinant keeps the faces' outward orientation. Extends g.edge_index by the new edges.
+/// them with mesh_index. Degenerate faces are left out; non-manifold faces are kept as
+/// occluders but their edges are left out, as are edges that touch a left-out face (never
+/// reported as borders). A transform with negative determinant keeps the faces' outward
+/// orientation. Extends g.edge_index by the new edges.
+void append_geometry(MeshGeometry& g, const MeshSoup& mesh, const glm::dmat4& to_world,
+                     uint32_t mesh_index);
+/// The same for an OpenMesh mesh: faces marked "inkline:degenerate" are the degenerate ones,
+/// faces OpenMesh marked non-manifold the non-manifold ones (soup_of, load_mesh.h).
 void append_geometry(MeshGeometry& g, const Mesh& mesh, const glm::dmat4& to_world,
                      uint32_t mesh_index);
 

@@ -7,6 +7,7 @@
 #include <OpenMesh/Core/Utils/PropertyManager.hh>
 
 #include "core/errors.h"
+#include "scene/pair_edges.h"
 #include "scene/read_mesh_file.h"
 
 namespace inkline {
@@ -120,10 +121,8 @@ std::string dropped_summary(const FacesDropped& d) {
   return s.empty() ? s : s + ")";
 }
 
-}  // namespace
-
-LoadedMesh load_mesh(const std::string& path) {
-  const MeshFile file = read_mesh_file(path);
+/// The OpenMesh mesh of what a file holds, as load_mesh builds it.
+LoadedMesh mesh_of(const std::string& path, const MeshFile& file) {
   LoadedMesh out;
   const size_t lost = build_mesh(file, out.mesh);
   if (out.mesh.n_faces() == 0)
@@ -137,6 +136,82 @@ LoadedMesh load_mesh(const std::string& path) {
   out.report.too_few_corners_faces = file.dropped.too_few_corners;
   out.report.repeated_vertex_faces = file.dropped.repeated_vertex;
   return out;
+}
+
+/// Whether the triangle's corners are collinear (or coincide), decided exactly, as
+/// is_degenerate decides it for a face of the mesh.
+bool is_collinear(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
+  return CGAL::collinear(Kernel::Point_3(a.x, a.y, a.z), Kernel::Point_3(b.x, b.y, b.z),
+                         Kernel::Point_3(c.x, c.y, c.z));
+}
+
+}  // namespace
+
+LoadedMesh load_mesh(const std::string& path) { return mesh_of(path, read_mesh_file(path)); }
+
+LoadedSoup load_mesh_soup(const std::string& path) {
+  MeshFile file = read_mesh_file(path);
+  LoadedSoup out;
+  std::vector<glm::uvec3> triangles = fan_triangles(file);
+  if (triangles.empty() || !pair_edges(file.positions.size(), triangles, out.soup.edges)) {
+    triangles = {};
+    LoadedMesh m = mesh_of(path, file);
+    file = {};
+    out.soup = soup_of(m.mesh);
+    out.report = m.report;
+    return out;
+  }
+  MeshSoup& s = out.soup;
+  s.positions = std::move(file.positions);
+  s.faces = std::move(triangles);
+  s.face_flags.assign(s.faces.size(), 0);
+  size_t degenerate = 0;
+  for (size_t f = 0; f < s.faces.size(); ++f) {
+    const glm::uvec3& t = s.faces[f];
+    if (!is_collinear(s.positions[t[0]], s.positions[t[1]], s.positions[t[2]])) continue;
+    s.face_flags[f] = kFaceDegenerate;
+    ++degenerate;
+  }
+  out.report.faces_in_file = s.faces.size();
+  out.report.degenerate_faces = degenerate;
+  out.report.bad_index_faces = file.dropped.bad_index;
+  out.report.too_few_corners_faces = file.dropped.too_few_corners;
+  out.report.repeated_vertex_faces = file.dropped.repeated_vertex;
+  return out;
+}
+
+MeshSoup soup_of(const Mesh& mesh) {
+  MeshSoup s;
+  s.positions.reserve(mesh.n_vertices());
+  for (const auto vh : mesh.vertices()) {
+    const Mesh::Point& p = mesh.point(vh);
+    s.positions.emplace_back(p[0], p[1], p[2]);
+  }
+  OpenMesh::FPropHandleT<bool> degenerate;
+  const bool has_degenerate = mesh.get_property_handle(degenerate, kDegenerateProperty);
+  s.faces.reserve(mesh.n_faces());
+  s.face_flags.reserve(mesh.n_faces());
+  for (const auto fh : mesh.faces()) {
+    glm::uvec3 c(0);
+    int k = 0;
+    for (const auto vh : mesh.fv_range(fh)) c[k++] = uint32_t(vh.idx());
+    s.faces.push_back(c);
+    uint8_t flags = 0;
+    if (has_degenerate && mesh.property(degenerate, fh)) flags |= kFaceDegenerate;
+    if (mesh.has_face_status() && mesh.status(fh).fixed_nonmanifold()) flags |= kFaceNonManifold;
+    s.face_flags.push_back(flags);
+  }
+  s.edges.reserve(mesh.n_edges());
+  auto face_of = [&](Mesh::HalfedgeHandle h) {
+    const auto fh = mesh.face_handle(h);
+    return fh.is_valid() ? uint32_t(fh.idx()) : SoupEdge::kNoFace;
+  };
+  for (const auto eh : mesh.edges()) {
+    const auto h0 = mesh.halfedge_handle(eh, 0), h1 = mesh.halfedge_handle(eh, 1);
+    s.edges.push_back({uint32_t(mesh.from_vertex_handle(h0).idx()),
+                       uint32_t(mesh.to_vertex_handle(h0).idx()), face_of(h0), face_of(h1)});
+  }
+  return s;
 }
 
 }  // namespace inkline

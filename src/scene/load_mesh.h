@@ -2,6 +2,7 @@
 #include <string>
 
 #include "scene/mesh.h"
+#include "scene/mesh_soup.h"
 
 namespace inkline {
 
@@ -34,5 +35,22 @@ struct LoadedMesh {
 /// text file) for an unreadable, malformed, truncated or oversized file, non-finite or
 /// oversized coordinates, and a mesh with no faces left.
 LoadedMesh load_mesh(const std::string& path);
+
+/// A loaded mesh as plain data and what loading dropped or found.
+struct LoadedSoup {
+  MeshSoup soup;
+  MeshLoadReport report;
+};
+
+/// What load_mesh loads, as plain data: soup_of(load_mesh(path).mesh) and the same report,
+/// without building OpenMesh's half-edges when they are not needed — when OpenMesh would
+/// attach every triangle (pair_edges.h: every directed edge in one triangle, one fan at
+/// every vertex), the edges are paired directly in linear time; otherwise the mesh is built
+/// with OpenMesh as load_mesh builds it, and converted. The same errors as load_mesh.
+LoadedSoup load_mesh_soup(const std::string& path);
+
+/// The plain data of an OpenMesh mesh: its points, its faces' corners (as fv_range gives
+/// them), their flags ("inkline:degenerate", status fixed_nonmanifold) and its edges.
+MeshSoup soup_of(const Mesh& mesh);
 
 }  // namespace inkline
