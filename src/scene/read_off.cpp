@@ -4,6 +4,8 @@
 // ("k i0 … i(k-1)", then an optional colour, ignored); '#' starts a comment anywhere and
 // blank lines are skipped. Binary ("OFF BINARY" and a line break): the counts as three int32,
 // then the vertices and faces as 32-bit floats and ints.
+#include <algorithm>
+
 #include "core/limits.h"
 #include "core/errors.h"
 #include "scene/mesh_readers.h"
@@ -65,6 +67,9 @@ MeshFile read_text_off(MeshInput& in, std::vector<std::string_view>& t) {
   MeshFile f;
   f.positions.reserve(nv);
   f.ends.reserve(nf);
+  // Triangles, most often: room for three corners a face, but not for more corners than
+  // triangle lines ("3 0 1 2" and a line break: 8 bytes) in the bytes left would hold.
+  f.corners.reserve(size_t(std::min<uint64_t>(3 * nf, 3 * (in.bytes_left() / 8))));
   for (uint64_t v = 0; v < nv; ++v) {
     if (!next_tokens(in, t))
       in.fail("truncated OFF: header says " + std::to_string(nv) + " vertices, file has " +

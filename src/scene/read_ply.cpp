@@ -3,6 +3,7 @@
 // items in the header's order, as text tokens (ascii) or packed scalars (binary, either byte
 // order). The vertex element's x, y, z (any scalar type) and the face element's vertex_indices
 // (or vertex_index) list are read; everything else is skipped by its declared size.
+#include <algorithm>
 #include <array>
 
 #include "core/errors.h"
@@ -319,6 +320,8 @@ MeshFile read_ply(MeshInput& in) {
   MeshFile f;
   f.positions.reserve(vertices);
   f.ends.reserve(faces);
+  // Triangles, most often; at most a corner for every 4 bytes left (an int32 index).
+  f.corners.reserve(size_t(std::min<uint64_t>(3 * faces, in.bytes_left() / 4)));
   size_t wanted = 0;  // the vertex and face elements not read yet
   for (const Element& e : h.elements) wanted += e.name == "vertex" || e.name == "face";
   Tokens tokens(in);

@@ -29,50 +29,64 @@ constexpr size_t kAsciiPeekBytes = 4096;
 
 using Corner = std::array<float, 3>;
 
+/// The bits of a corner's coordinates, -0 made +0: two corners are one point when these
+/// are equal.
+std::array<uint32_t, 3> point_bits(const Corner& c) {
+  std::array<uint32_t, 3> bits;
+  for (size_t a = 0; a < 3; ++a) {
+    const float v = c[a] + 0.0f;  // -0 becomes +0
+    std::memcpy(&bits[a], &v, sizeof v);
+  }
+  return bits;
+}
+
+/// A hash of a point's bits (MurmurHash3's finalizer over the three words mixed).
+uint64_t hash_bits(const std::array<uint32_t, 3>& b) {
+  uint64_t h = (uint64_t(b[0]) << 32 | b[1]) * 0x9e3779b97f4a7c15ull ^ (uint64_t(b[2]) + 0x632be59bd9b4e019ull);
+  h ^= h >> 33;
+  h *= 0xff51afd7ed558ccdull;
+  h ^= h >> 33;
+  h *= 0xc4ceb9fe1a85ec53ull;
+  h ^= h >> 33;
+  return h;
+}
+
 /// Merges corners at one point into one vertex and adds the triangles to f: the vertices in
 /// the order of their first corner, f.vertices_before as OpenMesh's reader added them. Two
 /// corners are one point when their coordinates are equal as floats (-0 = +0), as OpenMesh
 /// compared them (it also merged coordinates within FLT_MIN = 1.2e-38 of each other, which
 /// only coordinates that small can be).
-/// Linear: a stable radix sort of the corners by their coordinates' bits, 8 bits a pass.
+/// Linear: a hash table of the points met so far (open addressing, at most half full).
 void merge_corners(const std::vector<Corner>& corners, MeshFile& f) {
-  struct Key {
-    std::array<uint32_t, 3> bits;
-    uint32_t order;  // the corner's place in the file
-  };
   const size_t n = corners.size();
-  std::vector<Key> keys(n), scratch(n);
-  for (size_t i = 0; i < n; ++i) {
-    for (int a = 0; a < 3; ++a) {
-      const float c = corners[i][size_t(a)] + 0.0f;  // -0 becomes +0
-      std::memcpy(&keys[i].bits[size_t(a)], &c, sizeof c);
-    }
-    keys[i].order = uint32_t(i);
-  }
-  // Least significant first: z's low byte … x's high byte. A stable pass keeps equal keys in
-  // file order, so each run of equal keys starts with its first corner.
-  for (int a = 2; a >= 0; --a)
-    for (int shift = 0; shift < 32; shift += 8) {
-      std::array<size_t, 257> start{};
-      for (const Key& k : keys) ++start[((k.bits[size_t(a)] >> shift) & 0xff) + 1];
-      if (std::find(start.begin(), start.end(), n) != start.end()) continue;  // one bucket
-      for (size_t b = 1; b < start.size(); ++b) start[b] += start[b - 1];
-      for (const Key& k : keys) scratch[start[(k.bits[size_t(a)] >> shift) & 0xff]++] = k;
-      keys.swap(scratch);
-    }
-  std::vector<uint32_t> point_of(n);  // for each corner in file order: its run of equal keys
-  uint32_t points = 0;
-  for (size_t i = 0; i < n; ++i) {
-    if (i > 0 && keys[i].bits != keys[i - 1].bits) ++points;
-    point_of[keys[i].order] = points;
-  }
-  std::vector<uint32_t> vertex_of(n == 0 ? 0 : points + 1, kNoVertex);
+  std::vector<std::array<uint32_t, 3>> vertex_bits;  // of each vertex made
+  std::vector<uint32_t> table(64, kNoVertex);        // a vertex, or kNoVertex: empty
+  auto insert = [&](uint32_t v) {                    // v's point is not in the table
+    size_t slot = size_t(hash_bits(vertex_bits[v])) & (table.size() - 1);
+    while (table[slot] != kNoVertex) slot = (slot + 1) & (table.size() - 1);
+    table[slot] = v;
+  };
   f.corners.reserve(n);
+  f.ends.reserve(n / 3);
+  f.vertices_before.reserve(n / 3);
   for (size_t i = 0; i < n; ++i) {
-    uint32_t& v = vertex_of[point_of[i]];
+    const std::array<uint32_t, 3> bits = point_bits(corners[i]);
+    size_t slot = size_t(hash_bits(bits)) & (table.size() - 1);
+    uint32_t v = kNoVertex;
+    for (; table[slot] != kNoVertex; slot = (slot + 1) & (table.size() - 1))
+      if (vertex_bits[table[slot]] == bits) {
+        v = table[slot];
+        break;
+      }
     if (v == kNoVertex) {
       v = uint32_t(f.positions.size());
       f.positions.emplace_back(corners[i][0], corners[i][1], corners[i][2]);
+      vertex_bits.push_back(bits);
+      table[slot] = v;
+      if (2 * vertex_bits.size() > table.size()) {  // grow: twice the size, all again
+        table.assign(2 * table.size(), kNoVertex);
+        for (uint32_t w = 0; w < uint32_t(vertex_bits.size()); ++w) insert(w);
+      }
     }
     f.corners.push_back(v);
     if (i % 3 == 2) {
