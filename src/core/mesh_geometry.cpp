@@ -26,30 +26,39 @@ auto sharper(const MeshGeometry& g) {
 // bits from the edges in index order (so ties stay by index): linear, where std::sort with
 // sharper() took most of loading a million-face mesh (and a deforming mesh sorts its edges
 // every frame: about a quarter of std::sort's time on the 28 000 edges of a 96 × 96 wave).
+// Each key moves with its edge (no look-ups out of order), the digits' counts are made in
+// one pass, and a digit all keys share is skipped.
 std::vector<uint32_t> sharpness_order(const MeshGeometry& g, size_t first, size_t end) {
+  struct Item {
+    uint32_t lo, hi;  // the key's low and high 32 bits
+    uint32_t edge;
+  };
+  constexpr int kDigitBits = 11, kDigits = (64 + kDigitBits - 1) / kDigitBits;
+  constexpr uint64_t kDigitMask = (uint64_t(1) << kDigitBits) - 1;
+  constexpr size_t kBuckets = size_t(1) << kDigitBits;
   const size_t n = end - first;
-  std::vector<uint64_t> key(n);
-  std::vector<uint32_t> order(n), next(n);
+  std::vector<Item> items(n), scratch(n);
+  std::vector<uint32_t> count(kDigits * kBuckets, 0);
+  auto key_of = [](const Item& it) { return uint64_t(it.hi) << 32 | it.lo; };
   for (size_t i = 0; i < n; ++i) {
     double k = sharpness_key(g.edges[first + i]);
     if (k == 0.0) k = 0.0;  // -0 and +0 are one key, as sharper() has it
     const uint64_t bits = std::bit_cast<uint64_t>(k), sign = uint64_t(1) << 63;
-    key[i] = bits & sign ? ~bits : bits | sign;  // unsigned order = the doubles' order
-    order[i] = uint32_t(i);
+    const uint64_t key = bits & sign ? ~bits : bits | sign;  // unsigned order = the doubles'
+    items[i] = {uint32_t(key), uint32_t(key >> 32), uint32_t(first + i)};
+    for (int d = 0; d < kDigits; ++d) ++count[d * kBuckets + ((key >> (d * kDigitBits)) & kDigitMask)];
   }
-  constexpr int kDigitBits = 11;
-  constexpr uint64_t kDigitMask = (uint64_t(1) << kDigitBits) - 1;
-  std::vector<uint32_t> start(size_t(1) << kDigitBits);
-  for (int shift = 0; shift < 64 && n > 0; shift += kDigitBits) {
-    std::fill(start.begin(), start.end(), 0u);
-    for (size_t i = 0; i < n; ++i) ++start[(key[i] >> shift) & kDigitMask];
-    if (start[(key[0] >> shift) & kDigitMask] == n) continue;  // one digit for all: in order
+  for (int d = 0; d < kDigits && n > 0; ++d) {
+    uint32_t* start = count.data() + d * kBuckets;
+    const int shift = d * kDigitBits;
+    if (start[(key_of(items[0]) >> shift) & kDigitMask] == n) continue;  // one digit for all
     uint32_t sum = 0;
-    for (uint32_t& c : start) sum += std::exchange(c, sum);
-    for (uint32_t i : order) next[start[(key[i] >> shift) & kDigitMask]++] = i;
-    order.swap(next);
+    for (size_t b = 0; b < kBuckets; ++b) sum += std::exchange(start[b], sum);
+    for (const Item& it : items) scratch[start[(key_of(it) >> shift) & kDigitMask]++] = it;
+    items.swap(scratch);
   }
-  for (uint32_t& i : order) i += uint32_t(first);
+  std::vector<uint32_t> order(n);
+  for (size_t i = 0; i < n; ++i) order[i] = items[i].edge;
   return order;
 }
 
@@ -64,6 +73,8 @@ bool extend(EdgeIndex& x, const MeshGeometry& g, size_t fv, size_t fe) {
     ++degree[edge.v0 - fv], ++degree[edge.v1 - fv];
   }
   if (x.vertex_edge_offsets.empty()) x.vertex_edge_offsets.push_back(0);
+  if (x.vertex_edge_offsets.capacity() < nv + 1)  // grown at least twofold: mesh by mesh, linear
+    x.vertex_edge_offsets.reserve(std::max(nv + 1, 2 * x.vertex_edge_offsets.capacity()));
   for (size_t v = fv; v < nv; ++v) x.vertex_edge_offsets.push_back(x.vertex_edge_offsets.back() + degree[v - fv]);
   x.vertex_edges.resize(2 * ne);
   std::vector<uint32_t> next(x.vertex_edge_offsets.begin() + fv, x.vertex_edge_offsets.end() - 1);

@@ -17,6 +17,13 @@ glm::uvec3 corners(const glm::uvec3& face, uint32_t base, bool flip) {
   return c;
 }
 
+/// Room in v for `more` items: at least twice its capacity when it grows, so that appending
+/// mesh after mesh stays linear.
+template <typename T>
+void reserve_more(std::vector<T>& v, size_t more) {
+  if (v.capacity() - v.size() < more) v.reserve(std::max(v.size() + more, 2 * v.capacity()));
+}
+
 }  // namespace
 
 glm::dmat4 fit_transform(const MeshSoup& mesh) {
@@ -51,7 +58,7 @@ void append_geometry(MeshGeometry& g, const MeshSoup& mesh, const glm::dmat4& to
 
   // Vertices, transformed; the bounding box grows with them.
   const bool first = g.positions.empty();
-  g.positions.reserve(g.positions.size() + mesh.positions.size());
+  reserve_more(g.positions, mesh.positions.size());
   for (size_t v = 0; v < mesh.positions.size(); ++v) {
     const glm::dvec3 p = glm::dvec3(to_world * glm::dvec4(mesh.positions[v], 1.0));
     if (first && v == 0) g.bbox_min = g.bbox_max = p;
@@ -62,12 +69,11 @@ void append_geometry(MeshGeometry& g, const MeshSoup& mesh, const glm::dmat4& to
 
   // Faces: degenerate ones left out; the others keep their normals.
   std::vector<uint32_t> face_index(mesh.n_faces(), MeshEdge::kNoFace);
-  const size_t kept_before = g.faces.size();
   size_t kept = 0;
   for (const uint8_t flags : mesh.face_flags) kept += (flags & kFaceDegenerate) ? 0 : 1;
-  g.faces.reserve(kept_before + kept);
-  g.face_normals.reserve(kept_before + kept);
-  g.face_mesh.reserve(kept_before + kept);
+  reserve_more(g.faces, kept);
+  reserve_more(g.face_normals, kept);
+  reserve_more(g.face_mesh, kept);
   for (size_t f = 0; f < mesh.n_faces(); ++f) {
     if (mesh.face_flags[f] & kFaceDegenerate) continue;
     const glm::uvec3 c = corners(mesh.faces[f], vbase, flip);
@@ -82,8 +88,8 @@ void append_geometry(MeshGeometry& g, const MeshSoup& mesh, const glm::dmat4& to
   }
 
   // Edges between faces that line detection may use.
-  g.edges.reserve(g.edges.size() + mesh.edges.size());
-  g.edge_mesh.reserve(g.edge_mesh.size() + mesh.edges.size());
+  reserve_more(g.edges, mesh.edges.size());
+  reserve_more(g.edge_mesh, mesh.edges.size());
   for (const SoupEdge& se : mesh.edges) {
     const uint32_t fa = se.f0, fb = se.f1;
     bool usable = true;

@@ -1,6 +1,7 @@
 #include "core/errors.h"
 #include "scene/mesh_values.h"
 
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -11,7 +12,17 @@
 namespace inkline {
 namespace {
 
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\v' || c == '\f' || c == '\r'; }
+/// The characters that separate tokens: ' ', '\t', '\v', '\f' and '\r' (a table: the text
+/// readers ask about every byte of a file).
+constexpr auto kSpace = [] {
+  std::array<bool, 256> t{};
+  for (const unsigned char c : {' ', '\t', '\v', '\f', '\r'}) t[c] = true;
+  return t;
+}();
+bool is_space(char c) { return kSpace[static_cast<unsigned char>(c)]; }
+
+/// Most decimal digits parse_integer reads itself; longer tokens go to std::from_chars.
+constexpr size_t kMaxQuickDigits = 18;
 
 /// The token without a leading '+' (which from_chars does not take) before a digit or '.'.
 std::string_view without_plus(std::string_view t) {
@@ -88,6 +99,19 @@ double binary_coordinate(const MeshInput& in, double value, const char* element,
 }
 
 IntegerToken parse_integer(std::string_view token, int64_t& value) {
+  {  // the common case, an optional '-' and up to 18 digits (what from_chars reads alike)
+    const bool negative = !token.empty() && token[0] == '-';
+    const size_t digits = token.size() - (negative ? 1 : 0);
+    if (digits > 0 && digits <= kMaxQuickDigits) {
+      int64_t v = 0;
+      size_t i = negative ? 1 : 0;
+      for (; i < token.size() && token[i] >= '0' && token[i] <= '9'; ++i) v = 10 * v + (token[i] - '0');
+      if (i == token.size()) {
+        value = negative ? -v : v;
+        return IntegerToken::ok;
+      }
+    }
+  }
   const std::string_view t = without_plus(token);
   const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
   if (end != t.data() + t.size() || t.empty()) return IntegerToken::not_an_integer;

@@ -126,34 +126,37 @@ TEST(edge_index, sorting_again_is_the_order_made_from_scratch) {
 
 TEST(edge_index, sharpness_order_is_the_comparison_sort_with_ties_nans_and_signed_zeros) {
   // The radix sort against std::sort by (key, index) on many ties, -0 and +0, NaNs (flat)
-  // and borders; made whole and extended mesh by mesh.
-  MeshGeometry g;
-  g.positions.assign(4, glm::dvec3(0.0));
-  SplitMix64 rng(5);
-  const double values[] = {-0.0, 0.0, std::nan(""), 0.5, -1.0, 1.0};
-  for (int e = 0; e < 5000; ++e) {
-    MeshEdge edge;
-    edge.v0 = uint32_t(e < 2500 ? 0 : 2), edge.v1 = edge.v0 + 1;
-    edge.f0 = 0;
-    const uint64_t r = rng.next() % 8;
-    edge.f1 = r == 7 ? MeshEdge::kNoFace : 1;
-    edge.normal_cos = r < 6 ? values[r] : rng.uniform_pm1();
-    g.edges.push_back(edge);
+  // and borders; made whole and extended mesh by mesh; few edges and many.
+  for (const int n : {5000, 300000}) {
+    SCOPED_TRACE(n);
+    MeshGeometry g;
+    g.positions.assign(4, glm::dvec3(0.0));
+    SplitMix64 rng(5);
+    const double values[] = {-0.0, 0.0, std::nan(""), 0.5, -1.0, 1.0};
+    for (int e = 0; e < n; ++e) {
+      MeshEdge edge;
+      edge.v0 = uint32_t(e < n / 2 ? 0 : 2), edge.v1 = edge.v0 + 1;
+      edge.f0 = 0;
+      const uint64_t r = rng.next() % 8;
+      edge.f1 = r == 7 ? MeshEdge::kNoFace : 1;
+      edge.normal_cos = r < 6 ? values[r] : rng.uniform_pm1();
+      g.edges.push_back(edge);
+    }
+    std::vector<uint32_t> want(g.edges.size());
+    for (size_t e = 0; e < want.size(); ++e) want[e] = uint32_t(e);
+    std::sort(want.begin(), want.end(), [&](uint32_t a, uint32_t b) {
+      const double ka = sharpness_key(g.edges[a]), kb = sharpness_key(g.edges[b]);
+      return ka < kb || (ka == kb && a < b);
+    });
+    EXPECT_EQ(make_edge_index(g).by_sharpness, want);
+    MeshGeometry halves = g;
+    halves.edges.resize(size_t(n / 2));
+    halves.positions.resize(2);
+    halves.edge_index = make_edge_index(halves);
+    halves.positions = g.positions, halves.edges = g.edges;
+    extend_edge_index(halves, 2, size_t(n / 2));
+    EXPECT_EQ(halves.edge_index.by_sharpness, want);
+    sort_by_sharpness(halves);
+    EXPECT_EQ(halves.edge_index.by_sharpness, want);
   }
-  std::vector<uint32_t> want(g.edges.size());
-  for (size_t e = 0; e < want.size(); ++e) want[e] = uint32_t(e);
-  std::sort(want.begin(), want.end(), [&](uint32_t a, uint32_t b) {
-    const double ka = sharpness_key(g.edges[a]), kb = sharpness_key(g.edges[b]);
-    return ka < kb || (ka == kb && a < b);
-  });
-  EXPECT_EQ(make_edge_index(g).by_sharpness, want);
-  MeshGeometry halves = g;
-  halves.edges.resize(2500);
-  halves.positions.resize(2);
-  halves.edge_index = make_edge_index(halves);
-  halves.positions = g.positions, halves.edges = g.edges;
-  extend_edge_index(halves, 2, 2500);
-  EXPECT_EQ(halves.edge_index.by_sharpness, want);
-  sort_by_sharpness(halves);
-  EXPECT_EQ(halves.edge_index.by_sharpness, want);
 }
