@@ -57,6 +57,7 @@ std::vector<uint32_t> sharpness_order(const MeshGeometry& g, size_t first, size_
     for (const Item& it : items) scratch[start[(key_of(it) >> shift) & kDigitMask]++] = it;
     items.swap(scratch);
   }
+  scratch = {};  // given back first: sorting is where loading needs the most memory
   std::vector<uint32_t> order(n);
   for (size_t i = 0; i < n; ++i) order[i] = items[i].edge;
   return order;
@@ -77,14 +78,19 @@ bool extend(EdgeIndex& x, const MeshGeometry& g, size_t fv, size_t fe) {
     x.vertex_edge_offsets.reserve(std::max(nv + 1, 2 * x.vertex_edge_offsets.capacity()));
   for (size_t v = fv; v < nv; ++v) x.vertex_edge_offsets.push_back(x.vertex_edge_offsets.back() + degree[v - fv]);
   x.vertex_edges.resize(2 * ne);
+  degree = {};
   std::vector<uint32_t> next(x.vertex_edge_offsets.begin() + fv, x.vertex_edge_offsets.end() - 1);
   for (size_t e = fe; e < ne; ++e) {  // by index, so each vertex's edges are too
     x.vertex_edges[next[g.edges[e].v0 - fv]++] = uint32_t(e);
     x.vertex_edges[next[g.edges[e].v1 - fv]++] = uint32_t(e);
   }
+  next = {};
   const size_t old = x.by_sharpness.size();
-  const std::vector<uint32_t> added = sharpness_order(g, fe, ne);
-  x.by_sharpness.insert(x.by_sharpness.end(), added.begin(), added.end());
+  std::vector<uint32_t> added = sharpness_order(g, fe, ne);
+  if (old == 0)
+    x.by_sharpness = std::move(added);
+  else
+    x.by_sharpness.insert(x.by_sharpness.end(), added.begin(), added.end());
   std::inplace_merge(x.by_sharpness.begin(), x.by_sharpness.begin() + old, x.by_sharpness.end(), sharper(g));
   return true;
 }

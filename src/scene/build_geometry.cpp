@@ -50,8 +50,12 @@ glm::dmat4 fit_transform(const Mesh& mesh) {
   return fit_transform(points);
 }
 
-void append_geometry(MeshGeometry& g, const MeshSoup& mesh, const glm::dmat4& to_world,
-                     uint32_t mesh_index) {
+namespace {
+
+/// append_geometry; with `release` (the mesh itself, handed over), its memory is given back
+/// before the edge index is made, which is when loading needs the most.
+void append_soup(MeshGeometry& g, const MeshSoup& mesh, const glm::dmat4& to_world,
+                 uint32_t mesh_index, MeshSoup* release) {
   const uint32_t vbase = uint32_t(g.positions.size());
   const size_t first_edge = g.edges.size();
   const bool flip = glm::determinant(glm::dmat3(to_world)) < 0.0;
@@ -115,12 +119,26 @@ void append_geometry(MeshGeometry& g, const MeshSoup& mesh, const glm::dmat4& to
     g.edges.push_back(e);
     g.edge_mesh.push_back(mesh_index);
   }
+  face_index = {};
+  if (release) *release = {};
   extend_edge_index(g, vbase, first_edge);  // the edges around each vertex, by sharpness
+}
+
+}  // namespace
+
+void append_geometry(MeshGeometry& g, const MeshSoup& mesh, const glm::dmat4& to_world,
+                     uint32_t mesh_index) {
+  append_soup(g, mesh, to_world, mesh_index, nullptr);
+}
+
+void append_geometry(MeshGeometry& g, MeshSoup&& mesh, const glm::dmat4& to_world,
+                     uint32_t mesh_index) {
+  append_soup(g, mesh, to_world, mesh_index, &mesh);
 }
 
 void append_geometry(MeshGeometry& g, const Mesh& mesh, const glm::dmat4& to_world,
                      uint32_t mesh_index) {
-  append_geometry(g, soup_of(mesh), to_world, mesh_index);
+  append_geometry(g, soup_of(mesh), to_world, mesh_index);  // the rvalue one
 }
 
 }  // namespace inkline

@@ -21,6 +21,10 @@ glm::dmat4 fit_transform(const Mesh& mesh);
 /// orientation. Extends g.edge_index by the new edges.
 void append_geometry(MeshGeometry& g, const MeshSoup& mesh, const glm::dmat4& to_world,
                      uint32_t mesh_index);
+/// The same, handing the mesh over: its memory is given back before the edge index is made
+/// (a mesh of 4 M faces: about 200 MB less at the peak of loading). mesh is left empty.
+void append_geometry(MeshGeometry& g, MeshSoup&& mesh, const glm::dmat4& to_world,
+                     uint32_t mesh_index);
 /// The same for an OpenMesh mesh: faces marked "inkline:degenerate" are the degenerate ones,
 /// faces OpenMesh marked non-manifold the non-manifold ones (soup_of, load_mesh.h).
 void append_geometry(MeshGeometry& g, const Mesh& mesh, const glm::dmat4& to_world,

@@ -48,7 +48,8 @@ void run(benchmark::State& state, Step step, const char* ext) {
       continue;
     }
     MeshGeometry g;
-    append_geometry(g, s.soup, fit_transform(s.soup), 0);
+    const glm::dmat4 fit = fit_transform(s.soup);
+    append_geometry(g, std::move(s.soup), fit, 0);  // as prepare_scene hands it over
     benchmark::DoNotOptimize(g.edge_index.by_sharpness.data());
   }
   state.counters["triangles"] = double(faces);
