@@ -56,35 +56,46 @@ uint64_t hash_bits(const std::array<uint32_t, 3>& b) {
 /// corners are one point when their coordinates are equal as floats (-0 = +0), as OpenMesh
 /// compared them (it also merged coordinates within FLT_MIN = 1.2e-38 of each other, which
 /// only coordinates that small can be).
-/// Linear: a hash table of the points met so far (open addressing, at most half full).
+/// Linear: a hash table of the points met so far (open addressing, at most half full; each
+/// slot keeps 32 bits of its point's hash, so that most other points are told apart there).
 void merge_corners(const std::vector<Corner>& corners, MeshFile& f) {
+  struct Slot {
+    uint32_t vertex = kNoVertex;  // kNoVertex: empty
+    uint32_t tag = 0;             // the hash's high 32 bits
+  };
   const size_t n = corners.size();
   std::vector<std::array<uint32_t, 3>> vertex_bits;  // of each vertex made
-  std::vector<uint32_t> table(64, kNoVertex);        // a vertex, or kNoVertex: empty
-  auto insert = [&](uint32_t v) {                    // v's point is not in the table
-    size_t slot = size_t(hash_bits(vertex_bits[v])) & (table.size() - 1);
-    while (table[slot] != kNoVertex) slot = (slot + 1) & (table.size() - 1);
-    table[slot] = v;
+  std::vector<Slot> table(64);
+  auto same = [](const std::array<uint32_t, 3>& a, const std::array<uint32_t, 3>& b) {
+    return a[0] == b[0] && a[1] == b[1] && a[2] == b[2];
+  };
+  auto insert = [&](uint32_t v) {  // v's point is not in the table
+    const uint64_t h = hash_bits(vertex_bits[v]);
+    size_t slot = size_t(h) & (table.size() - 1);
+    while (table[slot].vertex != kNoVertex) slot = (slot + 1) & (table.size() - 1);
+    table[slot] = {v, uint32_t(h >> 32)};
   };
   f.corners.reserve(n);
   f.ends.reserve(n / 3);
   f.vertices_before.reserve(n / 3);
   for (size_t i = 0; i < n; ++i) {
     const std::array<uint32_t, 3> bits = point_bits(corners[i]);
-    size_t slot = size_t(hash_bits(bits)) & (table.size() - 1);
+    const uint64_t h = hash_bits(bits);
+    const uint32_t tag = uint32_t(h >> 32);
+    size_t slot = size_t(h) & (table.size() - 1);
     uint32_t v = kNoVertex;
-    for (; table[slot] != kNoVertex; slot = (slot + 1) & (table.size() - 1))
-      if (vertex_bits[table[slot]] == bits) {
-        v = table[slot];
+    for (; table[slot].vertex != kNoVertex; slot = (slot + 1) & (table.size() - 1))
+      if (table[slot].tag == tag && same(vertex_bits[table[slot].vertex], bits)) {
+        v = table[slot].vertex;
         break;
       }
     if (v == kNoVertex) {
       v = uint32_t(f.positions.size());
       f.positions.emplace_back(corners[i][0], corners[i][1], corners[i][2]);
       vertex_bits.push_back(bits);
-      table[slot] = v;
+      table[slot] = {v, tag};
       if (2 * vertex_bits.size() > table.size()) {  // grow: twice the size, all again
-        table.assign(2 * table.size(), kNoVertex);
+        table.assign(2 * table.size(), Slot{});
         for (uint32_t w = 0; w < uint32_t(vertex_bits.size()); ++w) insert(w);
       }
     }

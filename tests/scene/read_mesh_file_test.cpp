@@ -10,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,7 @@
 #include <gtest/gtest.h>
 
 #include "core/errors.h"
+#include "core/random.h"
 #include "scene/load_mesh.h"
 #include "support/scenes.h"
 
@@ -180,6 +182,47 @@ TEST(read_mesh_file, stl_ascii_and_binary_merge_corners_in_order_of_appearance) 
   EXPECT_EQ(f.positions, kSquare);
   EXPECT_EQ(polygons(f), (Polygons{{0, 1, 2}, {0, 2, 3}}));
   EXPECT_EQ(f.vertices_before, (std::vector<uint32_t>{3, 4}));
+}
+
+TEST(read_mesh_file, binary_stl_welds_many_corners_as_a_map_of_exact_points_would) {
+  // 3000 triangles over a few hundred points on a grid (the weld's table grows many times),
+  // some at -0, some a float's step apart (not one point): vertices numbered in order of
+  // first appearance, as an ordered map of the exact coordinates numbers them.
+  SplitMix64 rng(11);
+  std::string binary = std::string(80, ' ') + bytes<uint32_t>({3000});
+  std::map<std::array<float, 3>, uint32_t> numbered;
+  std::vector<uint32_t> want_corners, want_before;
+  std::vector<glm::dvec3> want_positions;
+  for (int t = 0; t < 3000; ++t) {
+    std::array<std::array<float, 3>, 3> c;
+    for (auto& p : c) {
+      for (float& x : p) x = float(int(rng.next() % 8)) * 0.25f;
+      if (rng.next() % 5 == 0) p[0] = std::nextafter(p[0], 10.0f);
+      if (p[1] == 0.0f && rng.next() % 2 == 0) p[1] = -0.0f;
+    }
+    binary += bytes<float>({0, 0, 1}) + bytes<float>({c[0][0], c[0][1], c[0][2], c[1][0], c[1][1],
+                                                       c[1][2], c[2][0], c[2][1], c[2][2]}) +
+              std::string(2, '\0');
+    for (auto p : c) {
+      std::array<float, 3> key = p;
+      for (float& x : key) x += 0.0f;  // -0 is +0
+      const auto [it, added] = numbered.try_emplace(key, uint32_t(numbered.size()));
+      if (added) want_positions.emplace_back(p[0], p[1], p[2]);
+      want_corners.push_back(it->second);
+    }
+    want_before.push_back(uint32_t(numbered.size()));
+  }
+  const MeshFile f = read_mesh_file(write_file("stl-weld", "w.stl", binary));
+  EXPECT_GT(f.positions.size(), 300u);
+  EXPECT_EQ(f.positions, want_positions);
+  // Triangles with a repeated point are dropped: compare the kept ones' corners by index.
+  std::vector<uint32_t> kept;
+  for (size_t t = 0; t < 3000; ++t) {
+    const uint32_t* c = &want_corners[3 * t];
+    if (c[0] != c[1] && c[1] != c[2] && c[0] != c[2]) kept.insert(kept.end(), c, c + 3);
+  }
+  EXPECT_EQ(f.corners, kept);
+  EXPECT_EQ(f.dropped.repeated_vertex, 3000 - kept.size() / 3);
 }
 
 TEST(read_mesh_file, faces_are_dropped_and_counted_by_reason) {
