@@ -22,6 +22,47 @@ auto sharper(const MeshGeometry& g) {
   };
 }
 
+// The edges first .. end-1 in sharper(g)'s order, by a stable LSD radix sort of each key's
+// bits from the edges in index order (so ties stay by index): linear, where std::sort with
+// sharper() took most of loading a million-face mesh (and a deforming mesh sorts its edges
+// every frame: about a quarter of std::sort's time on the 28 000 edges of a 96 × 96 wave).
+// Each key moves with its edge (no look-ups out of order), the digits' counts are made in
+// one pass, and a digit all keys share is skipped.
+std::vector<uint32_t> sharpness_order(const MeshGeometry& g, size_t first, size_t end) {
+  struct Item {
+    uint32_t lo, hi;  // the key's low and high 32 bits
+    uint32_t edge;
+  };
+  constexpr int kDigitBits = 11, kDigits = (64 + kDigitBits - 1) / kDigitBits;
+  constexpr uint64_t kDigitMask = (uint64_t(1) << kDigitBits) - 1;
+  constexpr size_t kBuckets = size_t(1) << kDigitBits;
+  const size_t n = end - first;
+  std::vector<Item> items(n), scratch(n);
+  std::vector<uint32_t> count(kDigits * kBuckets, 0);
+  auto key_of = [](const Item& it) { return uint64_t(it.hi) << 32 | it.lo; };
+  for (size_t i = 0; i < n; ++i) {
+    double k = sharpness_key(g.edges[first + i]);
+    if (k == 0.0) k = 0.0;  // -0 and +0 are one key, as sharper() has it
+    const uint64_t bits = std::bit_cast<uint64_t>(k), sign = uint64_t(1) << 63;
+    const uint64_t key = bits & sign ? ~bits : bits | sign;  // unsigned order = the doubles'
+    items[i] = {uint32_t(key), uint32_t(key >> 32), uint32_t(first + i)};
+    for (int d = 0; d < kDigits; ++d) ++count[d * kBuckets + ((key >> (d * kDigitBits)) & kDigitMask)];
+  }
+  for (int d = 0; d < kDigits && n > 0; ++d) {
+    uint32_t* start = count.data() + d * kBuckets;
+    const int shift = d * kDigitBits;
+    if (start[(key_of(items[0]) >> shift) & kDigitMask] == n) continue;  // one digit for all
+    uint32_t sum = 0;
+    for (size_t b = 0; b < kBuckets; ++b) sum += std::exchange(start[b], sum);
+    for (const Item& it : items) scratch[start[(key_of(it) >> shift) & kDigitMask]++] = it;
+    items.swap(scratch);
+  }
+  scratch = {};  // given back first: sorting is where loading needs the most memory
+  std::vector<uint32_t> order(n);
+  for (size_t i = 0; i < n; ++i) order[i] = items[i].edge;
+  return order;
+}
+
 // Adds the vertices from fv and the edges from fe to x, complete before them; false when a
 // new edge touches an old vertex (x is then left incomplete).
 bool extend(EdgeIndex& x, const MeshGeometry& g, size_t fv, size_t fe) {
@@ -33,16 +74,23 @@ bool extend(EdgeIndex& x, const MeshGeometry& g, size_t fv, size_t fe) {
     ++degree[edge.v0 - fv], ++degree[edge.v1 - fv];
   }
   if (x.vertex_edge_offsets.empty()) x.vertex_edge_offsets.push_back(0);
+  if (x.vertex_edge_offsets.capacity() < nv + 1)  // grown at least twofold: mesh by mesh, linear
+    x.vertex_edge_offsets.reserve(std::max(nv + 1, 2 * x.vertex_edge_offsets.capacity()));
   for (size_t v = fv; v < nv; ++v) x.vertex_edge_offsets.push_back(x.vertex_edge_offsets.back() + degree[v - fv]);
   x.vertex_edges.resize(2 * ne);
+  degree = {};
   std::vector<uint32_t> next(x.vertex_edge_offsets.begin() + fv, x.vertex_edge_offsets.end() - 1);
   for (size_t e = fe; e < ne; ++e) {  // by index, so each vertex's edges are too
     x.vertex_edges[next[g.edges[e].v0 - fv]++] = uint32_t(e);
     x.vertex_edges[next[g.edges[e].v1 - fv]++] = uint32_t(e);
   }
+  next = {};
   const size_t old = x.by_sharpness.size();
-  for (size_t e = fe; e < ne; ++e) x.by_sharpness.push_back(uint32_t(e));
-  std::sort(x.by_sharpness.begin() + old, x.by_sharpness.end(), sharper(g));
+  std::vector<uint32_t> added = sharpness_order(g, fe, ne);
+  if (old == 0)
+    x.by_sharpness = std::move(added);
+  else
+    x.by_sharpness.insert(x.by_sharpness.end(), added.begin(), added.end());
   std::inplace_merge(x.by_sharpness.begin(), x.by_sharpness.begin() + old, x.by_sharpness.end(), sharper(g));
   return true;
 }
@@ -67,33 +115,9 @@ void extend_edge_index(MeshGeometry& g, size_t first_vertex, size_t first_edge) 
 }
 
 void sort_by_sharpness(MeshGeometry& g) {
-  // sharper(g)'s order by a stable LSD radix sort of each key's bits, from the edges in
-  // index order (so ties stay by index): a deforming mesh sorts its edges every frame, and
-  // this takes about a quarter of std::sort's time on the 28 000 edges of a 96 × 96 wave.
   const size_t n = g.edges.size();
   if (n == 0 || g.edge_index.by_sharpness.size() != n) return;  // nothing, or no index, to sort
-  std::vector<uint64_t> key(n);
-  std::vector<uint32_t> order(n), next(n);
-  for (size_t e = 0; e < n; ++e) {
-    double k = sharpness_key(g.edges[e]);
-    if (k == 0.0) k = 0.0;  // -0 and +0 are one key, as sharper() has it
-    const uint64_t bits = std::bit_cast<uint64_t>(k), sign = uint64_t(1) << 63;
-    key[e] = bits & sign ? ~bits : bits | sign;  // unsigned order = the doubles' order
-    order[e] = uint32_t(e);
-  }
-  constexpr int kDigitBits = 11;
-  constexpr uint64_t kDigitMask = (uint64_t(1) << kDigitBits) - 1;
-  std::vector<uint32_t> start(size_t(1) << kDigitBits);
-  for (int shift = 0; shift < 64; shift += kDigitBits) {
-    std::fill(start.begin(), start.end(), 0u);
-    for (size_t e = 0; e < n; ++e) ++start[(key[e] >> shift) & kDigitMask];
-    if (start[(key[0] >> shift) & kDigitMask] == n) continue;  // one digit for all: in order
-    uint32_t sum = 0;
-    for (uint32_t& c : start) sum += std::exchange(c, sum);
-    for (uint32_t e : order) next[start[(key[e] >> shift) & kDigitMask]++] = e;
-    order.swap(next);
-  }
-  g.edge_index.by_sharpness = std::move(order);
+  g.edge_index.by_sharpness = sharpness_order(g, 0, n);
 }
 
 }  // namespace inkline
