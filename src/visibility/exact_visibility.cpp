@@ -13,8 +13,9 @@ namespace {
 
 using geom::Orientation;
 
-// Fewer feature edges than this to a chunk are not worth a thread (a few ms of work at most).
+// Fewer feature edges or faces than these to a chunk are not worth a thread.
 constexpr size_t kMinEdgesPerChunk = 64;
+constexpr size_t kMinFacesPerChunk = 4096;
 
 double cross2(glm::dvec2 a, glm::dvec2 b) { return a.x * b.y - a.y * b.x; }
 
@@ -51,42 +52,59 @@ struct Occluders {
 
 Occluders build_occluders(const MeshGeometry& g, const Camera& cam, const glm::dmat4& vp,
                           const ExactVisibilityOptions& opt) {
-  Occluders occ;
   const double W = cam.width, H = cam.height;
-  occ.start.push_back(0);
-  std::vector<glm::dvec4> poly;
-  for (size_t f = 0; f < g.n_faces(); ++f) {
-    poly.clear();
-    for (int k = 0; k < 3; ++k) poly.push_back(vp * glm::dvec4(g.positions[g.faces[f][k]], 1.0));
-    // Near plane (z >= -w), and w > 0 for perspective.
-    poly = clip_polygon(poly, [](const glm::dvec4& c) { return c.z + c.w; });
-    if (!cam.orthographic && poly.size() >= 3)
-      poly = clip_polygon(poly, [](const glm::dvec4& c) { return c.w - tol::kMinClipW; });
-    if (poly.size() < 3) continue;
-    const size_t base = occ.verts.size();
-    glm::dvec2 lo(INFINITY), hi(-INFINITY);
-    for (const auto& c : poly) {
-      const glm::dvec2 p(clip_to_image(c, W, H));
-      occ.verts.push_back(p);
-      lo = glm::min(lo, p);
-      hi = glm::max(hi, p);
+  // Each face is projected on its own: chunks of faces on the threads, joined in order.
+  const Chunks chunks = split_work(g.n_faces(), kMinFacesPerChunk);
+  std::vector<Occluders> part(chunks.count);
+  run_chunks(chunks, [&](size_t chunk) {
+    Occluders& occ = part[chunk];
+    occ.start.push_back(0);
+    std::vector<glm::dvec4> poly;
+    for (size_t f = chunks.begin(chunk); f < chunks.end(chunk); ++f) {
+      poly.clear();
+      for (int k = 0; k < 3; ++k) poly.push_back(vp * glm::dvec4(g.positions[g.faces[f][k]], 1.0));
+      // Near plane (z >= -w), and w > 0 for perspective.
+      poly = clip_polygon(poly, [](const glm::dvec4& c) { return c.z + c.w; });
+      if (!cam.orthographic && poly.size() >= 3)
+        poly = clip_polygon(poly, [](const glm::dvec4& c) { return c.w - tol::kMinClipW; });
+      if (poly.size() < 3) continue;
+      const size_t base = occ.verts.size();
+      glm::dvec2 lo(INFINITY), hi(-INFINITY);
+      for (const auto& c : poly) {
+        const glm::dvec2 p(clip_to_image(c, W, H));
+        occ.verts.push_back(p);
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+      }
+      const size_t n = occ.verts.size() - base;
+      // Winding: the first non-collinear fan triangle; all collinear = edge-on (covers nothing).
+      Orientation o = Orientation::Collinear;
+      for (size_t i = 1; i + 1 < n && o == Orientation::Collinear; ++i)
+        o = geom::orient2d(occ.verts[base], occ.verts[base + i], occ.verts[base + i + 1]);
+      const bool outside = hi.x < 0 || hi.y < 0 || lo.x > W || lo.y > H;
+      if (o == Orientation::Collinear || outside || !std::isfinite(lo.x + lo.y + hi.x + hi.y)) {
+        occ.verts.resize(base);
+        continue;
+      }
+      occ.start.push_back(uint32_t(occ.verts.size()));
+      occ.face.push_back(uint32_t(f));
+      occ.orient.push_back(o);
+      occ.lo.push_back(lo);
+      occ.hi.push_back(hi);
     }
-    const size_t n = occ.verts.size() - base;
-    // Winding: the first non-collinear fan triangle; all collinear = edge-on (covers nothing).
-    Orientation o = Orientation::Collinear;
-    for (size_t i = 1; i + 1 < n && o == Orientation::Collinear; ++i)
-      o = geom::orient2d(occ.verts[base], occ.verts[base + i], occ.verts[base + i + 1]);
-    const bool outside = hi.x < 0 || hi.y < 0 || lo.x > W || lo.y > H;
-    if (o == Orientation::Collinear || outside || !std::isfinite(lo.x + lo.y + hi.x + hi.y)) {
-      occ.verts.resize(base);
-      continue;
-    }
-    occ.start.push_back(uint32_t(occ.verts.size()));
-    occ.face.push_back(uint32_t(f));
-    occ.orient.push_back(o);
-    occ.lo.push_back(lo);
-    occ.hi.push_back(hi);
+  });
+  Occluders occ = std::move(part[0]);
+  for (size_t c = 1; c < chunks.count; ++c) {
+    const Occluders& q = part[c];
+    const uint32_t offset = uint32_t(occ.verts.size());
+    for (size_t k = 1; k < q.start.size(); ++k) occ.start.push_back(offset + q.start[k]);
+    occ.verts.insert(occ.verts.end(), q.verts.begin(), q.verts.end());
+    occ.face.insert(occ.face.end(), q.face.begin(), q.face.end());
+    occ.orient.insert(occ.orient.end(), q.orient.begin(), q.orient.end());
+    occ.lo.insert(occ.lo.end(), q.lo.begin(), q.lo.end());
+    occ.hi.insert(occ.hi.end(), q.hi.begin(), q.hi.end());
   }
+  part = {};
 
   // Grid over the image, by counting then filling.
   const size_t np = occ.face.size();
