@@ -42,6 +42,7 @@ own visible segments, what linking costs the exact mode).
   --sizes N,M       square output sizes in px (default 512,2048)
   --scales K,..     id-scales (default 0.5,1,2,4)
   --reps N          frames timed per setting, median reported (default 5)
+  --id-raster R     what draws the ID images: gl (default) or cpu
   --out FILE.md     write the table there too
   --plot FILE.png   draw time against the segments' F1 at 1 px
   --plot-drawn FILE.png
@@ -132,6 +133,7 @@ int bench_accuracy_command(int argc, char** argv) {
   std::vector<int> sizes = {512, 2048};
   std::vector<double> scales = {0.5, 1, 2, 4};
   int reps = 5;
+  IdRaster id_raster = IdRaster::Gl;
   std::string out_path, plot_path, plot_drawn_path;
   std::vector<std::string> args(argv + 1, argv + argc);
   for (size_t i = 0; i < args.size(); ++i) {
@@ -161,6 +163,11 @@ int bench_accuracy_command(int argc, char** argv) {
         scales.push_back(v);
       }
     } else if (a == "--reps") reps = std::max(1, int(parse_number(a, value())));
+    else if (a == "--id-raster") {
+      const std::string r = value();
+      if (r != "gl" && r != "cpu") throw InputError("option '--id-raster': gl or cpu, got " + quote(r));
+      id_raster = r == "cpu" ? IdRaster::Cpu : IdRaster::Gl;
+    }
     else if (a == "--out") out_path = value();
     else if (a == "--plot") plot_path = value();
     else if (a == "--plot-drawn") plot_drawn_path = value();
@@ -183,6 +190,7 @@ int bench_accuracy_command(int argc, char** argv) {
       const PreparedScene scene = prepare_scene(s);
       RendererNeeds needs;  // the ID image (the exact runs draw without it)
       needs.id_image = true;
+      needs.id_raster = id_raster;
       SceneRenderers renderers(scene.geometry, needs);
       auto run = [&](const FrameOptions& opt, double& median_ms, double& median_vis) {
         std::vector<double> ms, vis;
@@ -215,6 +223,7 @@ int bench_accuracy_command(int argc, char** argv) {
       for (double k : scales) {
         FrameOptions opt;
         opt.id_scale = k;
+        opt.visibility.id_raster = id_raster;
         Row r;
         r.mesh = name, r.mode = "id", r.size = size, r.scale = k;
         FrameResult id;

@@ -245,15 +245,18 @@ void check_image_sizes(const Scene& scene, const FrameOptions& opt) {
                                    "'--visibility id'");
   const RendererNeeds needs = renderer_needs(opt);
   if (!needs.id_image && !needs.shading) return;
-  const int limit = shared_gl_context().max_size();
+  const int id_limit = needs.id_image ? max_id_image_side(needs.id_raster) : 0;
+  const int limit = needs.shading ? shared_gl_context().max_size() : 0;
   const Camera& cam = scene.camera;
   const int id_w = std::max(1, int(std::lround(cam.width * opt.id_scale)));
   const int id_h = std::max(1, int(std::lround(cam.height * opt.id_scale)));
   const auto size = [](int w, int h) { return std::to_string(w) + "x" + std::to_string(h) + " px"; };
-  if (needs.id_image && std::max(id_w, id_h) > limit)
+  if (needs.id_image && std::max(id_w, id_h) > id_limit)
     throw InputError(scene.source, "the ID image would be " + size(id_w, id_h) + " (id-scale " +
                                        format_number(opt.id_scale) + " × size " + size(cam.width, cam.height) +
-                                       "), more than the OpenGL limit of " + std::to_string(limit) +
+                                       "), more than the " +
+                                       (needs.id_raster == IdRaster::Cpu ? "CPU rasterizer's" : "OpenGL") +
+                                       " limit of " + std::to_string(id_limit) +
                                        " px a side: lower the size or the id-scale");
   if (needs.shading && std::max(cam.width, cam.height) > limit)
     throw InputError(scene.source, "hatching draws tone images of the output size " + size(cam.width, cam.height) +
@@ -267,7 +270,7 @@ void choose_visibility(const RenderArgs& args, const Scene& scene, const Prepare
                        SceneRenderers& renderers, FrameOptions& opt, ExtraCounts& counts) {
   Timer t;
   const double px = scene.accuracy_px;
-  const int max_side = renderers.has_ids() ? shared_gl_context().max_size() : 0;
+  const int max_side = renderers.has_ids() ? max_id_image_side(opt.visibility.id_raster) : 0;
   const SettingChoice c = choose_setting(prepared.geometry, prepared.camera, opt, px, renderers, max_side);
   opt.visibility_mode = c.mode;
   if (c.mode == VisibilityMode::IdImage) opt.id_scale = c.id_scale;

@@ -10,6 +10,10 @@ namespace inkline::limits {
 /// the output size, and hatching's tone images) must also fit the GL's largest image side,
 /// queried when inkline runs (16384 px with Debian 12's OSMesa).
 constexpr int kMaxImageSidePx = 65536;
+/// Largest ID-image side the CPU ID rasterizer draws [px]: that of Debian 12's OSMesa, so
+/// that --id-raster cpu and gl accept the same scenes (and the rasterizer's 64-bit edge
+/// arithmetic has room to spare).
+constexpr int kMaxCpuIdImageSidePx = 16384;
 /// Smallest field of view [degrees]: narrower, the perspective's 1 / tan(fov / 2) no longer
 /// keeps the scene's depths apart (use an orthographic camera).
 constexpr double kMinFovDeg = 1e-3;

@@ -27,6 +27,19 @@ constexpr double kMinBoundsRadius = 1e-300;  // [world units]
 constexpr float kFaceOffsetFactor = 2.0f;  // [depth slope]
 constexpr float kFaceOffsetUnits = 1.0f;   // [smallest resolvable depth step]
 
+/// The CPU ID rasterizer (raster/cpu_id_rasterizer.h) works as GL does (the OpenGL one is its
+/// reference): window positions snapped to 1/2^kIdSubpixelBits px (llvmpipe's 8 bits), so
+/// coverage is exact integer arithmetic and shared edges are watertight.
+constexpr int kIdSubpixelBits = 8;  // [bits of an ID-image px]
+/// ... triangles and lines clipped, besides near and far, to |x|, |y| <= this × w in clip
+/// space (a guard band of half the viewport on each side), so that snapped positions and
+/// their products fit 64-bit integers at any image size up to 16384 px.
+constexpr double kIdGuardBandNdc = 2.0;  // [NDC units]
+/// ... and the face offset's units step (glPolygonOffset's r) for its 32-bit float depth
+/// buffer, as GL 4.6 §14.6.5 defines it for floating-point depth: r = 2^(e - 23), e the
+/// exponent of the largest window depth |z| of the triangle's vertices (z in [0, 1]).
+constexpr int kFloatDepthMantissaBits = 23;  // [bits]
+
 /// Step between samples when scanning an edge through the ID image.
 constexpr double kScanStepPx = 1.0;  // [ID-image px]
 

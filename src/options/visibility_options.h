@@ -11,8 +11,16 @@ enum class VisibilityMode : uint8_t {
   Exact,    // object space, visibility/exact_visibility.h (the reference; slower)
 };
 
+/// What draws the ID image (raster/scene_renderers.h).
+enum class IdRaster : uint8_t {
+  Gl,   // OpenGL (OSMesa llvmpipe): the reference
+  Cpu,  // inkline's own scanline rasterizer (raster/cpu_id_rasterizer.h): no OpenGL
+};
+
 /// The ID-image method (hybrid paper §5.1).
 struct VisibilityOptions {
+  /// Who draws the ID image (--id-raster, <visibility id-raster>).
+  IdRaster id_raster = IdRaster::Gl;
   /// An edge "shows up" at a point when its ID is found there or within this distance
   /// along the image-space perpendicular (the paper: "within two pixels in practice").
   int probe_px = 2;  // [ID-image px]

@@ -1,6 +1,9 @@
 #include "raster/scene_renderers.h"
 
 #include "core/errors.h"
+#include "core/limits.h"
+#include "raster/cpu_id_rasterizer.h"
+#include "raster/gl_context.h"
 #include "raster/gl_id_rasterizer.h"
 
 namespace inkline {
@@ -8,13 +11,27 @@ namespace inkline {
 RendererNeeds renderer_needs(const FrameOptions& opt) {
   RendererNeeds needs;
   needs.id_image = opt.visibility_mode == VisibilityMode::IdImage;
+  needs.id_raster = opt.visibility.id_raster;
   needs.shading = opt.hatch.enabled;
   needs.tone = opt.hatch.tone;
   return needs;
 }
 
+bool needs_gl(const RendererNeeds& needs) {
+  return needs.shading || (needs.id_image && needs.id_raster == IdRaster::Gl);
+}
+
+int max_id_image_side(IdRaster r) {
+  return r == IdRaster::Cpu ? limits::kMaxCpuIdImageSidePx : shared_gl_context().max_size();
+}
+
+std::unique_ptr<IdRasterizer> make_id_rasterizer(const MeshGeometry& g, IdRaster r) {
+  if (r == IdRaster::Cpu) return std::make_unique<CpuIdRasterizer>(g);
+  return std::make_unique<GlIdRasterizer>(g);
+}
+
 SceneRenderers::SceneRenderers(const MeshGeometry& g, const RendererNeeds& needs)
-    : SceneRenderers(g, needs.id_image ? std::make_unique<GlIdRasterizer>(g) : nullptr, needs) {}
+    : SceneRenderers(g, needs.id_image ? make_id_rasterizer(g, needs.id_raster) : nullptr, needs) {}
 
 SceneRenderers::SceneRenderers(const MeshGeometry& g, std::unique_ptr<IdRasterizer> ids,
                                const RendererNeeds& needs)

@@ -2,8 +2,8 @@
 // The OpenGL renderers a scene's frames are drawn with, made once per scene and each only
 // when the scene needs it: the ID rasterizer for ID-image visibility (none in exact mode),
 // the shaded mesh with the tone renderer (and its shadow map) and the direction renderer
-// for hatching (none when nothing is hatched). A scene that needs none makes no OpenGL
-// context at all.
+// for hatching (none when nothing is hatched). A scene that needs none of them from OpenGL
+// (exact visibility or the CPU ID rasterizer, no hatching) makes no OpenGL context at all.
 #include <memory>
 
 #include "core/mesh_geometry.h"
@@ -18,13 +18,24 @@ namespace inkline {
 /// What a scene's frames draw with OpenGL.
 struct RendererNeeds {
   bool id_image = false;  // visibility from the ID reference image
+  IdRaster id_raster = IdRaster::Gl;  // ... drawn by OpenGL or on the CPU (no GL context)
   bool shading = false;   // tone and direction images (hatching)
   ToneOptions tone;       // the tone renderer's, when shading
 };
 
-/// The needs of frames drawn with opt: an ID image unless visibility is exact, shading when
-/// hatching is on.
+/// The needs of frames drawn with opt: an ID image unless visibility is exact (by the
+/// rasterizer opt asks for), shading when hatching is on.
 RendererNeeds renderer_needs(const FrameOptions& opt);
+
+/// Whether frames drawn for needs use OpenGL at all (a GL ID rasterizer, or shading).
+bool needs_gl(const RendererNeeds& needs);
+
+/// Largest ID-image side [px] the rasterizer r draws: OpenGL's (queried, which makes the GL
+/// context), or the CPU rasterizer's limits::kMaxCpuIdImageSidePx.
+int max_id_image_side(IdRaster r);
+
+/// A new ID rasterizer of kind r for g.
+std::unique_ptr<IdRasterizer> make_id_rasterizer(const MeshGeometry& g, IdRaster r);
 
 class SceneRenderers {
  public:

@@ -335,6 +335,12 @@ void read_link(ElementReader& r, Scene& scene) {
   no_children(r);
 }
 
+/// <visibility id-raster="gl"/>: how the ID image is drawn.
+void read_visibility(ElementReader& r, Scene& scene) {
+  read_settings(r, scene_settings(), scene, "visibility");
+  no_children(r);
+}
+
 /// <hatch enabled="true" density="1" min-length="4" steps="10" tolerance="24" wiggle="1"/>:
 /// pen-and-ink hatching.
 void read_hatch(ElementReader& r, Scene& scene) {
@@ -466,6 +472,7 @@ const ElementTable<Scene> kSceneElements = {
     {"light", {read_light, false}},
     {"lines", {read_lines, false}},
     {"link", {read_link, false}},
+    {"visibility", {read_visibility, false}},
     {"output", {read_output, false}},
     {"style", {read_style, true}},
     {"hatch", {read_hatch, false}},

@@ -333,7 +333,8 @@ std::vector<Setting<Scene>> make_scene_settings() {
                         Range{0.0, limits::kMaxIdScale, true, false}, "",
                         "ID reference image resolution ÷ output resolution (more: more accurate "
                         "visibility, slower); the ID image, id-scale × W by id-scale × H, must fit "
-                        "the OpenGL's largest image side (16384 px with Debian 12's OSMesa)",
+                        "the OpenGL's largest image side (16384 px with Debian 12's OSMesa; the "
+                        "same with --id-raster cpu)",
                         [](auto& s) -> auto& { return s.frame.id_scale; }));
   t.push_back(number<S>({"output", "accuracy", "--accuracy", kLines}, px1000, "px",
                         "when > 0, choose the visibility (id-scale, or exact) for the scene: "
@@ -348,6 +349,14 @@ std::vector<Setting<Scene>> make_scene_settings() {
                         [](auto& s) -> auto& { return s.frame.visibility_mode; },
                         [](const string& w) { return w == "exact" ? VisibilityMode::Exact : VisibilityMode::IdImage; },
                         [](VisibilityMode m) { return m == VisibilityMode::Exact ? "exact" : "id"; }));
+
+  t.push_back(choice<S>({"visibility", "id-raster", "--id-raster", kLines}, {"gl", "cpu"},
+                        "what draws the ID image: gl, OpenGL (OSMesa llvmpipe, the reference); "
+                        "cpu, inkline's own rasterizer, with GL's rules and no OpenGL "
+                        "(docs/performance.md)",
+                        [](auto& s) -> auto& { return s.frame.visibility.id_raster; },
+                        [](const string& w) { return w == "cpu" ? IdRaster::Cpu : IdRaster::Gl; },
+                        [](IdRaster r) { return r == IdRaster::Cpu ? "cpu" : "gl"; }));
 
   // Style (the <style> definitions and choices have tables of their own).
   {
@@ -1062,7 +1071,7 @@ std::string markdown_table(const std::vector<SettingRow>& rows) {
 
 const std::vector<std::string>& documented_elements() {
   static const std::vector<std::string> elements = {"inkline", "mesh", "wave", "camera", "light", "lines",
-                                                    "link", "output", "file", "hatch", "animation",
+                                                    "link", "visibility", "output", "file", "hatch", "animation",
                                                     "camera-key", "light-key", "mesh-key", "style",
                                                     "style-choice"};
   return elements;

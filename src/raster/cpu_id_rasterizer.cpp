@@ -1,0 +1,158 @@
+#include "raster/cpu_id_rasterizer.h"
+
+#include <algorithm>
+#include <atomic>
+#include <limits>
+#include <string>
+#include <system_error>
+#include <thread>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "core/errors.h"
+#include "core/limits.h"
+#include "core/tolerances.h"
+#include "raster/cpu_primitives.h"
+
+namespace inkline {
+namespace {
+
+// The primitives touching each band: items[start[b] .. start[b + 1]), in drawing order.
+struct Bins {
+  std::vector<uint32_t> start, items, fill;
+};
+
+template <class Primitive>
+void bin(const std::vector<Primitive>& prims, int band_rows, int n_bands, Bins& bins) {
+  bins.start.assign(size_t(n_bands) + 1, 0u);
+  for (const Primitive& p : prims)
+    for (int b = p.row0 / band_rows; b <= p.row1 / band_rows; ++b) ++bins.start[size_t(b) + 1];
+  for (size_t b = 0; b < size_t(n_bands); ++b) bins.start[b + 1] += bins.start[b];
+  bins.items.resize(bins.start.back());
+  bins.fill.assign(bins.start.begin(), bins.start.end() - 1);
+  for (size_t i = 0; i < prims.size(); ++i)
+    for (int b = prims[i].row0 / band_rows; b <= prims[i].row1 / band_rows; ++b)
+      bins.items[bins.fill[size_t(b)]++] = uint32_t(i);
+}
+
+std::vector<glm::dvec3> positions_relative_to(const MeshGeometry& g, glm::dvec3 origin) {
+  std::vector<glm::dvec3> out;
+  out.reserve(g.positions.size());
+  for (const glm::dvec3& p : g.positions) out.push_back(p - origin);
+  return out;
+}
+
+}  // namespace
+
+struct CpuIdRasterizer::Impl {
+  glm::dvec3 origin{0.0};             // positions are kept relative to this point (precision)
+  std::vector<glm::dvec3> positions;  // relative to origin
+  std::vector<glm::uvec3> faces;
+  std::vector<glm::uvec2> edge_vertices;  // v0, v1 of each MeshGeometry edge
+  int threads = 1;
+  // Scratch, kept between frames.
+  std::vector<glm::dvec4> clip;
+  std::vector<cpu_raster::Triangle> triangles;
+  std::vector<cpu_raster::Line> lines;
+  Bins triangle_bins, line_bins;
+  std::vector<std::vector<float>> depth;  // one band's depth buffer per thread
+};
+
+CpuIdRasterizer::CpuIdRasterizer(const MeshGeometry& g, int threads) : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.origin = (g.bbox_min + g.bbox_max) * 0.5;
+  m.positions = positions_relative_to(g, m.origin);
+  m.faces = g.faces;
+  m.edge_vertices.reserve(g.edges.size());
+  for (const MeshEdge& e : g.edges) m.edge_vertices.emplace_back(e.v0, e.v1);
+  const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
+  m.threads = threads > 0 ? threads : std::min(kDefaultMaxThreads, cores);
+}
+
+CpuIdRasterizer::~CpuIdRasterizer() = default;
+
+void CpuIdRasterizer::move_to(const MeshGeometry& g) {
+  Impl& m = *impl_;
+  if (g.n_faces() != m.faces.size() || g.n_edges() != m.edge_vertices.size() ||
+      g.positions.size() != m.positions.size())
+    throw InternalError("inkline: the ID rasterizer was moved to other geometry");
+  m.positions = positions_relative_to(g, m.origin);
+}
+
+IdImage CpuIdRasterizer::render(const Camera& cam, const std::vector<FeatureEdge>& features,
+                                double id_scale) {
+  Impl& m = *impl_;
+  IdImage img;
+  img.width = std::max(1, int(std::lround(cam.width * id_scale)));
+  img.height = std::max(1, int(std::lround(cam.height * id_scale)));
+  img.scale_x = double(img.width) / cam.width;
+  img.scale_y = double(img.height) / cam.height;
+  img.n_faces = uint32_t(m.faces.size());
+  const int limit = limits::kMaxCpuIdImageSidePx;
+  if (img.width > limit || img.height > limit)
+    throw InputError("ID image of " + std::to_string(img.width) + "x" + std::to_string(img.height) +
+                     " px exceeds the CPU rasterizer's limit of " + std::to_string(limit) +
+                     " px a side: lower --id-scale or --size");
+  if (double(m.faces.size()) + double(features.size()) + 1.0 > double(std::numeric_limits<uint32_t>::max()))
+    throw InputError("scene has too many faces and edges for 32-bit IDs");
+  const int W = img.width, H = img.height;
+
+  // Setup: every vertex to clip space once, then the faces and lines clipped and snapped.
+  const glm::dmat4 mvp = cam.view_projection() * glm::translate(glm::dmat4(1.0), m.origin);
+  m.clip.resize(m.positions.size());
+  for (size_t v = 0; v < m.positions.size(); ++v) m.clip[v] = mvp * glm::dvec4(m.positions[v], 1.0);
+  m.triangles.clear();
+  for (size_t f = 0; f < m.faces.size(); ++f) {
+    const glm::uvec3& t = m.faces[f];
+    const glm::dvec4 corners[3] = {m.clip[t[0]], m.clip[t[1]], m.clip[t[2]]};
+    cpu_raster::setup_triangle(corners, uint32_t(f + 1), W, H, tol::kFaceOffsetFactor,
+                               tol::kFaceOffsetUnits, m.triangles);
+  }
+  m.lines.clear();
+  for (size_t k = 0; k < features.size(); ++k) {
+    if (features[k].edge >= m.edge_vertices.size())
+      throw InternalError("inkline: a feature edge is not an edge of the ID rasterizer's geometry");
+    const glm::uvec2 e = m.edge_vertices[features[k].edge];
+    cpu_raster::setup_line(m.clip[e.x], m.clip[e.y], img.n_faces + 1u + uint32_t(k), W, H, m.lines);
+  }
+
+  const int band_rows = std::clamp(kBandPixels / W, 1, H);
+  const int n_bands = (H + band_rows - 1) / band_rows;
+  bin(m.triangles, band_rows, n_bands, m.triangle_bins);
+  bin(m.lines, band_rows, n_bands, m.line_bins);
+  img.ids.assign(size_t(W) * size_t(H), IdImage::kBackground);
+
+  const int n_threads = std::clamp(m.threads, 1, n_bands);
+  if (m.depth.size() < size_t(n_threads)) m.depth.resize(size_t(n_threads));
+  for (int t = 0; t < n_threads; ++t) m.depth[size_t(t)].resize(size_t(band_rows) * size_t(W));
+  std::atomic<int> next_band{0};
+  auto work = [&](int thread) {  // draws whole bands, each alone: any order gives the same image
+    float* depth = m.depth[size_t(thread)].data();
+    for (int b; (b = next_band.fetch_add(1)) < n_bands;) {
+      cpu_raster::Band band;
+      band.width = W;
+      band.row0 = b * band_rows;
+      band.row1 = std::min(H, band.row0 + band_rows);
+      band.ids = img.ids.data() + size_t(band.row0) * size_t(W);
+      band.depth = depth;
+      std::fill(depth, depth + size_t(band.row1 - band.row0) * size_t(W), 1.0f);
+      for (uint32_t i = m.triangle_bins.start[size_t(b)]; i < m.triangle_bins.start[size_t(b) + 1]; ++i)
+        cpu_raster::draw_triangle(m.triangles[m.triangle_bins.items[i]], band);
+      for (uint32_t i = m.line_bins.start[size_t(b)]; i < m.line_bins.start[size_t(b) + 1]; ++i)
+        cpu_raster::draw_line(m.lines[m.line_bins.items[i]], band);
+    }
+  };
+  std::vector<std::thread> helpers;
+  for (int t = 1; t < n_threads; ++t) {
+    try {
+      helpers.emplace_back(work, t);
+    } catch (const std::system_error&) {
+      break;  // no more threads: the ones running (and this one) draw every band
+    }
+  }
+  work(0);
+  for (std::thread& h : helpers) h.join();
+  return img;
+}
+
+}  // namespace inkline

@@ -1,0 +1,41 @@
+#pragma once
+// The ID reference image drawn on the CPU, without OpenGL: the same contract and the same
+// rules as GlIdRasterizer (its reference, which the tests compare it with): near/far and
+// guard-band clipping in clip space, positions snapped to 1/256 px, pixel-centre sampling
+// with a top-left fill rule, window depth linear in screen space in a 32-bit float depth
+// buffer, faces offset as glPolygonOffset(tol::kFaceOffsetFactor, kFaceOffsetUnits) and
+// drawn with depth test less, then the feature edges as 1 px lines (diamond-exit rule) with
+// less-or-equal. The image is drawn in bands of rows, the triangles binned per band, bands
+// shared among threads; the result does not depend on the thread count.
+#include <memory>
+#include <vector>
+
+#include "core/mesh_geometry.h"
+#include "raster/id_rasterizer.h"
+
+namespace inkline {
+
+class CpuIdRasterizer final : public IdRasterizer {
+ public:
+  /// Pixels of one band (rows × width, at least one row): its float depth buffer and IDs,
+  /// 512 KiB, stay in the core's cache while the band's triangles are drawn.
+  static constexpr int kBandPixels = 1 << 16;
+  /// Threads used when none are asked for: at most this many (and the machine's cores).
+  static constexpr int kDefaultMaxThreads = 2;
+
+  /// Keeps g's positions (relative to its bounding-box centre, in double), faces and edges'
+  /// vertex pairs. threads: how many draw the bands (0: the default).
+  explicit CpuIdRasterizer(const MeshGeometry& g, int threads = 0);
+  ~CpuIdRasterizer() override;
+
+  IdImage render(const Camera& cam, const std::vector<FeatureEdge>& features,
+                 double id_scale) override;
+  /// Takes g's positions (g must have the same vertices, faces and edges).
+  void move_to(const MeshGeometry& g) override;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace inkline

@@ -1,0 +1,233 @@
+#include "raster/cpu_id_rasterizer.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <map>
+#include <set>
+#include <string>
+
+#include "export/svg_diff.h"
+#include "raster/gl_id_rasterizer.h"
+#include "scene/procedural_mesh.h"
+#include "silhouette/detect_edges.h"
+#include "support/scenes.h"
+#include "visibility/exact_visibility.h"
+#include "visibility/visible_segments.h"
+
+using namespace inkline;
+using namespace inkline::test;
+
+namespace {
+
+struct Agreement {
+  double all = 0.0;       // share of all pixels with the same ID in both images
+  double features = 0.0;  // share of the GL image's feature pixels with the same ID in the CPU one
+};
+
+Agreement agreement(const IdImage& gl, const IdImage& cpu) {
+  EXPECT_EQ(gl.width, cpu.width);
+  EXPECT_EQ(gl.height, cpu.height);
+  EXPECT_EQ(gl.n_faces, cpu.n_faces);
+  size_t same = 0, feature = 0, feature_same = 0;
+  for (size_t p = 0; p < gl.ids.size() && p < cpu.ids.size(); ++p) {
+    same += gl.ids[p] == cpu.ids[p];
+    if (gl.is_feature(gl.ids[p])) {
+      ++feature;
+      feature_same += gl.ids[p] == cpu.ids[p];
+    }
+  }
+  Agreement a;
+  a.all = double(same) / double(std::max<size_t>(1, gl.ids.size()));
+  a.features = feature ? double(feature_same) / double(feature) : 1.0;
+  return a;
+}
+
+double total_length(const std::vector<Segment>& segs) {
+  double len = 0.0;
+  for (const Segment& s : segs) len += glm::length(s.b - s.a);
+  return len;
+}
+
+std::vector<std::vector<glm::dvec2>> lines_of(const std::vector<Segment>& segs) {
+  std::vector<std::vector<glm::dvec2>> out;
+  for (const Segment& s : segs) out.push_back({s.a, s.b});
+  return out;
+}
+
+// A small image as text, a row a line (for failure messages).
+std::string grid(const IdImage& img) {
+  std::string out = "\n";
+  for (int y = 0; y < img.height; ++y) {
+    for (int x = 0; x < img.width; ++x) out += std::to_string(img.at(x, y)) + " ";
+    out += "\n";
+  }
+  return out;
+}
+
+}  // namespace
+
+// The cube from a corner shows exactly its 6 front triangles and its 9 feature edges, as the
+// GL rasterizer's test asks; and the background at the corners.
+TEST(cpu_id_image, cube_ids_are_exact) {
+  const MeshGeometry g = geometry_of({{make_cube(1.0)}});
+  const Camera cam = look_at(g, {2.5, -2.5, 1.8});
+  const DetectedEdges d = detect_edges(g, cam);
+  CpuIdRasterizer r(g);
+  const IdImage img = r.render(cam, d.features, 1.0);
+  ASSERT_EQ(img.width, 512);
+  ASSERT_EQ(img.n_faces, 12u);
+  std::set<uint32_t> faces, features;
+  size_t object_px = 0, back_px = 0;
+  for (uint32_t id : img.ids) {
+    ASSERT_LE(id, img.n_faces + d.features.size());
+    if (id == 0) continue;
+    ++object_px;
+    if (img.is_feature(id)) {
+      features.insert(id);
+      continue;
+    }
+    if (is_front_facing(cam, g.face_normals[id - 1], g.positions[g.faces[id - 1][0]])) faces.insert(id);
+    else ++back_px;
+  }
+  EXPECT_EQ(faces.size(), 6u);
+  EXPECT_EQ(features.size(), 9u);
+  EXPECT_LT(back_px, object_px / 200);
+  EXPECT_EQ(img.at(0, 0), IdImage::kBackground);
+  EXPECT_EQ(img.at(511, 511), IdImage::kBackground);
+}
+
+// The edges meeting at the cube's hidden corner, drawn as features, never win over the
+// front faces; the front creases do.
+TEST(cpu_id_image, hidden_edges_lose_the_depth_test) {
+  const MeshGeometry g = geometry_of({{make_cube(1.0)}});
+  const Camera cam = look_at(g, {2.5, -2.5, 1.8});
+  std::vector<FeatureEdge> all;
+  for (uint32_t i = 0; i < g.n_edges(); ++i) all.push_back({i, EdgeKind::Crease});
+  CpuIdRasterizer r(g);
+  const IdImage img = r.render(cam, all, 1.0);
+  std::set<uint32_t> shown;
+  for (uint32_t id : img.ids)
+    if (img.is_feature(id)) shown.insert(all[img.feature_index(id)].edge);
+  const glm::dvec3 hidden_corner(-0.5, 0.5, -0.5);
+  for (uint32_t e : shown) {
+    EXPECT_NE(g.positions[g.edges[e].v0], hidden_corner);
+    EXPECT_NE(g.positions[g.edges[e].v1], hidden_corner);
+  }
+  EXPECT_GE(shown.size(), 9u);
+}
+
+// Pixel-exact cases, the same as GL's image: an axis-aligned square over the whole view of
+// an 8×8 image, its two triangles sharing the diagonal, which runs through 8 pixel centres
+// (watertight, and the fill rule decides who owns them); lines along a row of pixel centres,
+// one ending on a pixel centre (that pixel left out: diamond exit), a steep one, and lines
+// along pixel boundaries (which of the two pixels they take).
+TEST(cpu_id_image, fill_rule_and_diamond_exit_match_gl) {
+  MeshGeometry g;
+  g.positions = {{-1, -1, 0},        {1, -1, 0},        {1, 1, 0},          {-1, 1, 0},
+                 {0.25, -1, 0},       {-0.375, 0.7, 0},  {-0.875, -0.625, 0}, {0.625, -0.625, 0},
+                 {-0.125, 0.5, 0},    {-0.125, -0.5, 0}};
+  g.faces = {{0, 1, 2}, {0, 2, 3}};
+  g.edges.push_back({0, 1, 0, MeshEdge::kNoFace, 1.0});
+  g.edges.push_back({4, 0, 0, MeshEdge::kNoFace, 1.0});
+  g.edges.push_back({5, 4, 0, MeshEdge::kNoFace, 1.0});
+  g.edges.push_back({6, 7, 0, MeshEdge::kNoFace, 1.0});  // along the boundary of rows 5 and 6
+  g.edges.push_back({8, 9, 0, MeshEdge::kNoFace, 1.0});  // along the boundary of columns 2 and 3
+  g.bbox_min = {-1, -1, 0};
+  g.bbox_max = {1, 1, 0};
+  Camera cam;
+  // World (x, y) is image (3.5 + 4 x, 3.5 - 4 y) px: y = -1 on row 7's centres (y = 7.5 px),
+  // the diagonal x + y = 7 px through the centres of pixels (i, 6 - i).
+  cam.eye = {0.125, -0.125, 2};
+  cam.target = {0.125, -0.125, 0};
+  cam.up = {0, 1, 0};
+  cam.orthographic = true;
+  cam.ortho_height = 2.0;
+  cam.width = cam.height = 8;
+  cam.near_plane = 1.0;
+  cam.far_plane = 3.0;
+  CpuIdRasterizer cpu(g);
+  GlIdRasterizer gl(g);
+  const IdImage faces = cpu.render(cam, {}, 1.0), gl_faces = gl.render(cam, {}, 1.0);
+  EXPECT_EQ(faces.ids, gl_faces.ids) << grid(faces) << grid(gl_faces);
+  for (int y = 0; y < 7; ++y)  // (row 7 and column 7 have their centres on the square's edge)
+    for (int x = 0; x < 7; ++x) EXPECT_NE(faces.at(x, y), 0u) << x << "," << y;  // watertight
+  for (const std::vector<FeatureEdge>& lines :
+       {std::vector<FeatureEdge>{{0, EdgeKind::Border}}, std::vector<FeatureEdge>{{1, EdgeKind::Border}},
+        std::vector<FeatureEdge>{{2, EdgeKind::Border}}, std::vector<FeatureEdge>{{3, EdgeKind::Border}},
+        std::vector<FeatureEdge>{{4, EdgeKind::Border}}}) {
+    const IdImage a = cpu.render(cam, lines, 1.0), b = gl.render(cam, lines, 1.0);
+    EXPECT_EQ(a.ids, b.ids) << "edge " << lines[0].edge << grid(a) << grid(b);
+  }
+  // Edge 0 runs x -0.5 -> 7.5 px on row 7's centres: it ends on pixel 7's centre, which is
+  // left out. Edge 1 runs from x = 4.5 px (pixel 4's centre, drawn: the line leaves its
+  // diamond) to -0.5 px: pixels 4 down to 0.
+  const IdImage e0 = cpu.render(cam, {{0, EdgeKind::Border}}, 1.0);
+  for (int x = 0; x < 8; ++x) EXPECT_EQ(e0.at(x, 7) == 3u, x <= 6) << x;
+  const IdImage e1 = cpu.render(cam, {{1, EdgeKind::Border}}, 1.0);
+  for (int x = 0; x < 8; ++x) EXPECT_EQ(e1.at(x, 7) == 3u, x <= 4) << x;
+}
+
+// The real meshes at the foundation camera: the CPU image agrees with the GL one on nearly
+// every pixel and on most feature pixels, and the visible segments made from either image
+// have the same length and the same precision / recall against exact visibility.
+TEST(cpu_id_image, agrees_with_gl_on_the_sample_meshes) {
+  int tested = 0;
+  for (const char* name : {"triceratops", "fandisk", "armadillo"}) {
+    const auto g = sample_geometry(name);
+    if (!g) continue;
+    ++tested;
+    const Camera cam = foundation_camera(*g, 512);
+    const DetectedEdges d = detect_edges(*g, cam);
+    GlIdRasterizer gl(*g);
+    CpuIdRasterizer cpu(*g);
+    const IdImage a = gl.render(cam, d.features, 1.0), b = cpu.render(cam, d.features, 1.0);
+    const Agreement ag = agreement(a, b);
+    const std::vector<Segment> sa = visible_segments(a, *g, cam, d.features).segments;
+    const std::vector<Segment> sb = visible_segments(b, *g, cam, d.features).segments;
+    const double la = total_length(sa), lb = total_length(sb);
+    const auto exact = lines_of(exact_visibility(*g, cam, d.features));
+    const DiffResult da = diff_polylines(lines_of(sa), exact, {1.0});
+    const DiffResult db = diff_polylines(lines_of(sb), exact, {1.0});
+    std::printf("%s: same ID %.5f of all px, %.4f of feature px; visible length GL %.1f CPU %.1f px; "
+                "P/R@1px GL %.4f/%.4f CPU %.4f/%.4f\n",
+                name, ag.all, ag.features, la, lb, da.precision, da.recall, db.precision, db.recall);
+    EXPECT_GE(ag.all, 0.99) << name;
+    EXPECT_GE(ag.features, 0.9) << name;
+    EXPECT_NEAR(lb, la, 0.01 * la) << name;
+    EXPECT_NEAR(db.precision, da.precision, 0.005) << name;
+    EXPECT_NEAR(db.recall, da.recall, 0.005) << name;
+  }
+  if (tested == 0) GTEST_SKIP() << "sample meshes missing: run samples/fetch-meshes.sh";
+}
+
+// The image does not depend on how many threads draw it: byte-identical for 1, 2 and 3
+// threads, at a size of many bands, with the lines crossing bands.
+TEST(cpu_id_image, threads_give_the_same_image) {
+  const auto g = sample_geometry("armadillo");
+  const MeshGeometry cube = geometry_of({{make_cube(1.0)}});
+  const MeshGeometry& m = g ? *g : cube;
+  const Camera cam = foundation_camera(m, 700);
+  const DetectedEdges d = detect_edges(m, cam);
+  CpuIdRasterizer one(m, 1), two(m, 2), three(m, 3);
+  const IdImage a = one.render(cam, d.features, 1.5);
+  ASSERT_GT(a.height, CpuIdRasterizer::kBandPixels / a.width * 4);  // several bands
+  EXPECT_EQ(two.render(cam, d.features, 1.5).ids, a.ids);
+  EXPECT_EQ(three.render(cam, d.features, 1.5).ids, a.ids);
+  EXPECT_EQ(one.render(cam, d.features, 1.5).ids, a.ids);  // and again: deterministic
+}
+
+// The cube from a corner, its 9 feature lines drawn: the same image as GL's, pixel for
+// pixel but for a few where rounding differs (GL computes in float, this in double).
+TEST(cpu_id_image, cube_matches_gl_pixel_for_pixel) {
+  const MeshGeometry g = geometry_of({{make_cube(1.0)}});
+  const Camera cam = look_at(g, {2.5, -2.5, 1.8});
+  const DetectedEdges d = detect_edges(g, cam);
+  CpuIdRasterizer cpu(g);
+  GlIdRasterizer gl(g);
+  const IdImage a = cpu.render(cam, d.features, 1.0), b = gl.render(cam, d.features, 1.0);
+  size_t differ = 0;
+  for (size_t p = 0; p < a.ids.size(); ++p) differ += a.ids[p] != b.ids[p];
+  std::printf("cube: %zu of %zu px differ\n", differ, a.ids.size());
+  EXPECT_LE(differ, 10u);
+}
