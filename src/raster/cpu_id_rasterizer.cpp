@@ -6,6 +6,7 @@
 #include <string>
 #include <system_error>
 #include <thread>
+#include <utility>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -18,21 +19,48 @@ namespace inkline {
 namespace {
 
 // The primitives touching each band: items[start[b] .. start[b + 1]), in drawing order.
+template <class Primitive>
 struct Bins {
-  std::vector<uint32_t> start, items, fill;
+  std::vector<uint32_t> start, fill;
+  std::vector<const Primitive*> items;
 };
 
+// Bins the primitives of every list, the lists in order (the order they are drawn in).
 template <class Primitive>
-void bin(const std::vector<Primitive>& prims, int band_rows, int n_bands, Bins& bins) {
+void bin(const std::vector<std::vector<Primitive>>& lists, int band_rows, int n_bands, Bins<Primitive>& bins) {
   bins.start.assign(size_t(n_bands) + 1, 0u);
-  for (const Primitive& p : prims)
-    for (int b = p.row0 / band_rows; b <= p.row1 / band_rows; ++b) ++bins.start[size_t(b) + 1];
+  for (const std::vector<Primitive>& prims : lists)
+    for (const Primitive& p : prims)
+      for (int b = p.row0 / band_rows; b <= p.row1 / band_rows; ++b) ++bins.start[size_t(b) + 1];
   for (size_t b = 0; b < size_t(n_bands); ++b) bins.start[b + 1] += bins.start[b];
   bins.items.resize(bins.start.back());
   bins.fill.assign(bins.start.begin(), bins.start.end() - 1);
-  for (size_t i = 0; i < prims.size(); ++i)
-    for (int b = prims[i].row0 / band_rows; b <= prims[i].row1 / band_rows; ++b)
-      bins.items[bins.fill[size_t(b)]++] = uint32_t(i);
+  for (const std::vector<Primitive>& prims : lists)
+    for (const Primitive& p : prims)
+      for (int b = p.row0 / band_rows; b <= p.row1 / band_rows; ++b) bins.items[bins.fill[size_t(b)]++] = &p;
+}
+
+// Runs work(0 .. n - 1), work(0) on this thread, the others on threads of their own (on
+// this one too when no thread can be made); returns when all are done.
+template <class Work>
+void run_on_threads(int n, const Work& work) {
+  std::vector<std::thread> helpers;
+  int started = 1;
+  for (; started < n; ++started) {
+    try {
+      helpers.emplace_back(work, started);
+    } catch (const std::system_error&) {
+      break;
+    }
+  }
+  for (int t = started; t < n; ++t) work(t);
+  work(0);
+  for (std::thread& h : helpers) h.join();
+}
+
+// The part [begin, end) of n items that thread t of n_threads takes.
+std::pair<size_t, size_t> share(size_t n, int t, int n_threads) {
+  return {n * size_t(t) / size_t(n_threads), n * size_t(t + 1) / size_t(n_threads)};
 }
 
 std::vector<glm::dvec3> positions_relative_to(const MeshGeometry& g, glm::dvec3 origin) {
@@ -51,10 +79,11 @@ struct CpuIdRasterizer::Impl {
   std::vector<glm::uvec2> edge_vertices;  // v0, v1 of each MeshGeometry edge
   int threads = 1;
   // Scratch, kept between frames.
-  std::vector<glm::dvec4> clip;
-  std::vector<cpu_raster::Triangle> triangles;
-  std::vector<cpu_raster::Line> lines;
-  Bins triangle_bins, line_bins;
+  std::vector<cpu_raster::Vertex> vertices;
+  std::vector<std::vector<cpu_raster::Triangle>> triangles;  // set up by each thread, in face order
+  std::vector<std::vector<cpu_raster::Line>> lines;          // (one list)
+  Bins<cpu_raster::Triangle> triangle_bins;
+  Bins<cpu_raster::Line> line_bins;
   std::vector<std::vector<float>> depth;  // one band's depth buffer per thread
 };
 
@@ -97,36 +126,48 @@ IdImage CpuIdRasterizer::render(const Camera& cam, const std::vector<FeatureEdge
     throw InputError("scene has too many faces and edges for 32-bit IDs");
   const int W = img.width, H = img.height;
 
-  // Setup: every vertex to clip space once, then the faces and lines clipped and snapped.
+  const int band_rows = std::clamp(kBandPixels / W, 1, H);
+  const int n_bands = (H + band_rows - 1) / band_rows;
+  const int n_threads = std::clamp(m.threads, 1, n_bands);
+
+  // Setup: every vertex to clip space (and window, when inside) once, then the faces clipped
+  // and set up, each thread a run of faces into its own list.
   const glm::dmat4 mvp = cam.view_projection() * glm::translate(glm::dmat4(1.0), m.origin);
-  m.clip.resize(m.positions.size());
-  for (size_t v = 0; v < m.positions.size(); ++v) m.clip[v] = mvp * glm::dvec4(m.positions[v], 1.0);
-  m.triangles.clear();
-  for (size_t f = 0; f < m.faces.size(); ++f) {
-    const glm::uvec3& t = m.faces[f];
-    const glm::dvec4 corners[3] = {m.clip[t[0]], m.clip[t[1]], m.clip[t[2]]};
-    cpu_raster::setup_triangle(corners, uint32_t(f + 1), W, H, tol::kFaceOffsetFactor,
-                               tol::kFaceOffsetUnits, m.triangles);
-  }
-  m.lines.clear();
+  m.vertices.resize(m.positions.size());
+  m.triangles.resize(size_t(n_threads));
+  run_on_threads(n_threads, [&](int t) {
+    const auto [v0, v1] = share(m.positions.size(), t, n_threads);
+    for (size_t v = v0; v < v1; ++v)
+      m.vertices[v] = cpu_raster::make_vertex(mvp * glm::dvec4(m.positions[v], 1.0), W, H);
+  });
+  run_on_threads(n_threads, [&](int t) {
+    std::vector<cpu_raster::Triangle>& out = m.triangles[size_t(t)];
+    out.clear();
+    const auto [f0, f1] = share(m.faces.size(), t, n_threads);
+    for (size_t f = f0; f < f1; ++f) {
+      const glm::uvec3& c = m.faces[f];
+      cpu_raster::setup_triangle(m.vertices[c[0]], m.vertices[c[1]], m.vertices[c[2]], uint32_t(f + 1), W, H,
+                                 tol::kFaceOffsetFactor, tol::kFaceOffsetUnits, out);
+    }
+  });
+  m.lines.resize(1);
+  m.lines[0].clear();
   for (size_t k = 0; k < features.size(); ++k) {
     if (features[k].edge >= m.edge_vertices.size())
       throw InternalError("inkline: a feature edge is not an edge of the ID rasterizer's geometry");
     const glm::uvec2 e = m.edge_vertices[features[k].edge];
-    cpu_raster::setup_line(m.clip[e.x], m.clip[e.y], img.n_faces + 1u + uint32_t(k), W, H, m.lines);
+    cpu_raster::setup_line(m.vertices[e.x].clip, m.vertices[e.y].clip, img.n_faces + 1u + uint32_t(k), W, H,
+                           m.lines[0]);
   }
 
-  const int band_rows = std::clamp(kBandPixels / W, 1, H);
-  const int n_bands = (H + band_rows - 1) / band_rows;
   bin(m.triangles, band_rows, n_bands, m.triangle_bins);
   bin(m.lines, band_rows, n_bands, m.line_bins);
   img.ids.assign(size_t(W) * size_t(H), IdImage::kBackground);
 
-  const int n_threads = std::clamp(m.threads, 1, n_bands);
   if (m.depth.size() < size_t(n_threads)) m.depth.resize(size_t(n_threads));
   for (int t = 0; t < n_threads; ++t) m.depth[size_t(t)].resize(size_t(band_rows) * size_t(W));
   std::atomic<int> next_band{0};
-  auto work = [&](int thread) {  // draws whole bands, each alone: any order gives the same image
+  run_on_threads(n_threads, [&](int thread) {  // whole bands, each alone: any order gives the same image
     float* depth = m.depth[size_t(thread)].data();
     for (int b; (b = next_band.fetch_add(1)) < n_bands;) {
       cpu_raster::Band band;
@@ -137,21 +178,11 @@ IdImage CpuIdRasterizer::render(const Camera& cam, const std::vector<FeatureEdge
       band.depth = depth;
       std::fill(depth, depth + size_t(band.row1 - band.row0) * size_t(W), 1.0f);
       for (uint32_t i = m.triangle_bins.start[size_t(b)]; i < m.triangle_bins.start[size_t(b) + 1]; ++i)
-        cpu_raster::draw_triangle(m.triangles[m.triangle_bins.items[i]], band);
+        cpu_raster::draw_triangle(*m.triangle_bins.items[i], band);
       for (uint32_t i = m.line_bins.start[size_t(b)]; i < m.line_bins.start[size_t(b) + 1]; ++i)
-        cpu_raster::draw_line(m.lines[m.line_bins.items[i]], band);
+        cpu_raster::draw_line(*m.line_bins.items[i], band);
     }
-  };
-  std::vector<std::thread> helpers;
-  for (int t = 1; t < n_threads; ++t) {
-    try {
-      helpers.emplace_back(work, t);
-    } catch (const std::system_error&) {
-      break;  // no more threads: the ones running (and this one) draw every band
-    }
-  }
-  work(0);
-  for (std::thread& h : helpers) h.join();
+  });
   return img;
 }
 

@@ -67,7 +67,8 @@ bool to_window(const glm::dvec4& c, int width, int height, Window& w) {
   return std::isfinite(w.x) && std::isfinite(w.y) && std::isfinite(w.z);
 }
 
-int64_t snap(double v) { return std::llround(v * double(kOne)); }
+// Round to nearest, halves up (no libm call; deterministic).
+int64_t snap(double v) { return int64_t(std::floor(v * double(kOne) + 0.5)); }
 
 int64_t floor_div(int64_t n, int64_t d) {  // d > 0
   const int64_t q = n / d;
@@ -84,15 +85,8 @@ double float_depth_step(double zmax) {
   return std::ldexp(1.0, e - 1 - tol::kFloatDepthMantissaBits);
 }
 
-void setup_snapped(const Window (&v)[3], uint32_t id, int width, int height, double factor, double units,
-                   std::vector<Triangle>& out) {
-  int64_t X[3], Y[3];
-  double z[3];
-  for (int k = 0; k < 3; ++k) {
-    X[k] = snap(v[k].x);
-    Y[k] = snap(v[k].y);
-    z[k] = v[k].z;
-  }
+void setup_snapped(int64_t (&X)[3], int64_t (&Y)[3], double (&z)[3], uint32_t id, int width, int height,
+                   double factor, double units, std::vector<Triangle>& out) {
   int64_t area2 = (X[1] - X[0]) * (Y[2] - Y[0]) - (X[2] - X[0]) * (Y[1] - Y[0]);
   if (area2 == 0) return;  // zero area: no pixels (as GL)
   if (area2 < 0) {         // both facings are drawn: make the corners run one way
@@ -121,6 +115,7 @@ void setup_snapped(const Window (&v)[3], uint32_t id, int width, int height, dou
     t.a[k] = -dy * kOne;
     t.b[k] = dx * kOne;
     t.c[k] = dx * (kHalf - Y[k]) - dy * (kHalf - X[k]) - (top_left ? 0 : 1);
+    t.inv_a[k] = t.a[k] == 0 ? 0.0 : 1.0 / double(t.a[k] < 0 ? -t.a[k] : t.a[k]);
   }
 
   // Depth: window z is linear in screen space; the plane through the snapped corners.
@@ -142,19 +137,46 @@ void setup_snapped(const Window (&v)[3], uint32_t id, int width, int height, dou
 
 }  // namespace
 
-void setup_triangle(const glm::dvec4 (&clip)[3], uint32_t id, int width, int height, double factor,
-                    double units, std::vector<Triangle>& out) {
-  const unsigned c0 = outcode(clip[0]), c1 = outcode(clip[1]), c2 = outcode(clip[2]);
-  if (c0 & c1 & c2) return;  // wholly outside one plane
-  std::array<glm::dvec4, kMaxPolygon> poly{clip[0], clip[1], clip[2]};
-  const int n = (c0 | c1 | c2) ? clip_polygon(poly, 3, c0 | c1 | c2) : 3;
+Vertex make_vertex(const glm::dvec4& clip, int width, int height) {
+  Vertex v;
+  v.clip = clip;
+  v.outside = outcode(clip);
+  Window w;
+  if (v.outside == 0 && to_window(clip, width, height, w)) {
+    v.x = snap(w.x);
+    v.y = snap(w.y);
+    v.z = w.z;
+  } else {
+    v.outside |= v.outside == 0 ? 1u : 0u;  // inside but not drawable (w = 0): clipped, dropped
+  }
+  return v;
+}
+
+void setup_triangle(const Vertex& a, const Vertex& b, const Vertex& c, uint32_t id, int width, int height,
+                    double factor, double units, std::vector<Triangle>& out) {
+  if (a.outside & b.outside & c.outside) return;  // wholly outside one plane
+  if ((a.outside | b.outside | c.outside) == 0) {
+    int64_t X[3] = {a.x, b.x, c.x}, Y[3] = {a.y, b.y, c.y};
+    double z[3] = {a.z, b.z, c.z};
+    setup_snapped(X, Y, z, id, width, height, factor, units, out);
+    return;
+  }
+  std::array<glm::dvec4, kMaxPolygon> poly{a.clip, b.clip, c.clip};
+  const int n = clip_polygon(poly, 3, a.outside | b.outside | c.outside);
   if (n < 3) return;
   std::array<Window, kMaxPolygon> w;
   for (int k = 0; k < n; ++k)
     if (!to_window(poly[size_t(k)], width, height, w[size_t(k)])) return;
   for (int k = 1; k + 1 < n; ++k) {  // a fan, in order (GL draws a clipped polygon so)
-    const Window tri[3] = {w[0], w[size_t(k)], w[size_t(k + 1)]};
-    setup_snapped(tri, id, width, height, factor, units, out);
+    const Window* tri[3] = {&w[0], &w[size_t(k)], &w[size_t(k + 1)]};
+    int64_t X[3], Y[3];
+    double z[3];
+    for (int i = 0; i < 3; ++i) {
+      X[i] = snap(tri[i]->x);
+      Y[i] = snap(tri[i]->y);
+      z[i] = tri[i]->z;
+    }
+    setup_snapped(X, Y, z, id, width, height, factor, units, out);
   }
 }
 
@@ -185,11 +207,23 @@ void draw_triangle(const Triangle& t, const Band& band) {
   const int j0 = std::max(t.row0, band.row0), j1 = std::min(t.row1, band.row1 - 1);
   for (int j = j0; j <= j1; ++j) {
     int64_t lo = t.col0, hi = t.col1;
-    for (int k = 0; k < 3 && lo <= hi; ++k) {  // the columns where edge k's function is >= 0
+    // The columns where edge k's function e + a i is >= 0: a guess in double (no integer
+    // division), kept within [lo - 1, hi + 1], then moved to the exact bound.
+    for (int k = 0; k < 3 && lo <= hi; ++k) {
       const int64_t e = t.c[k] + t.b[k] * j, a = t.a[k];
-      if (a > 0) lo = std::max(lo, ceil_div(-e, a));
-      else if (a < 0) hi = std::min(hi, floor_div(e, -a));
-      else if (e < 0) hi = lo - 1;
+      if (a > 0) {  // i >= -e / a
+        int64_t x = int64_t(std::clamp(std::ceil(double(-e) * t.inv_a[k]), double(lo - 1), double(hi + 1)));
+        while (x > lo && e + a * (x - 1) >= 0) --x;
+        while (x <= hi && e + a * x < 0) ++x;
+        lo = std::max(lo, x);
+      } else if (a < 0) {  // i <= e / -a
+        int64_t x = int64_t(std::clamp(std::floor(double(e) * t.inv_a[k]), double(lo - 1), double(hi + 1)));
+        while (x < hi && e + a * (x + 1) >= 0) ++x;
+        while (x >= lo && e + a * x < 0) --x;
+        hi = std::min(hi, x);
+      } else if (e < 0) {
+        hi = lo - 1;
+      }
     }
     if (lo > hi) continue;
     const size_t row = size_t(j - band.row0) * size_t(band.width);

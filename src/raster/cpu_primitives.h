@@ -15,6 +15,7 @@ namespace inkline::cpu_raster {
 struct Triangle {
   // Edge k covers pixel (i, j) when c[k] + a[k] i + b[k] j >= 0 (the top-left rule is in c).
   int64_t a[3], b[3], c[3];
+  double inv_a[3];  // 1 / |a[k]| (0 when a[k] is 0): a first guess at each row's span, made exact
   double z00, dzdx, dzdy;  // window depth with the face offset, at pixel (0, 0)'s centre [1]
   int col0, col1, row0, row1;  // the pixels whose centres its bounding box holds, clamped
   uint32_t id;
@@ -34,12 +35,22 @@ struct Band {
   float* depth = nullptr;
 };
 
-/// Clips the triangle (clip-space corners) against near, far and the guard band and appends
-/// what is left, as a fan of triangles with this id, set up for a width × height image with
-/// the face offset (glPolygonOffset(factor, units) for a float depth buffer). Zero-area
-/// triangles (after snapping) and those outside the image add nothing.
-void setup_triangle(const glm::dvec4 (&clip)[3], uint32_t id, int width, int height, double factor,
-                    double units, std::vector<Triangle>& out);
+/// A mesh vertex seen by the camera: its clip-space position, which clipping planes it is
+/// outside of, and (when inside them all) its snapped window position, made once a frame.
+struct Vertex {
+  glm::dvec4 clip{0.0};
+  unsigned outside = 0;  // a bit per plane (near, far, guard band -x, +x, -y, +y)
+  int64_t x = 0, y = 0;  // window position [1/2^kIdSubpixelBits px], when outside is 0
+  double z = 0.0;        // window depth, when outside is 0
+};
+Vertex make_vertex(const glm::dvec4& clip, int width, int height);
+
+/// Clips the triangle against near, far and the guard band (only when a corner is outside
+/// one) and appends what is left, as a fan of triangles with this id, set up for a width ×
+/// height image with the face offset (glPolygonOffset(factor, units) for a float depth
+/// buffer). Zero-area triangles (after snapping) and those outside the image add nothing.
+void setup_triangle(const Vertex& a, const Vertex& b, const Vertex& c, uint32_t id, int width, int height,
+                    double factor, double units, std::vector<Triangle>& out);
 
 /// Clips the segment against near, far and the guard band and appends it, if any is left.
 void setup_line(glm::dvec4 a, glm::dvec4 b, uint32_t id, int width, int height, std::vector<Line>& out);

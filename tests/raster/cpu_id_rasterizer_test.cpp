@@ -7,8 +7,10 @@
 #include <set>
 #include <string>
 
+#include "core/errors.h"
 #include "export/svg_diff.h"
 #include "raster/gl_id_rasterizer.h"
+#include "raster/scene_renderers.h"
 #include "scene/procedural_mesh.h"
 #include "silhouette/detect_edges.h"
 #include "support/scenes.h"
@@ -230,4 +232,149 @@ TEST(cpu_id_image, cube_matches_gl_pixel_for_pixel) {
   for (size_t p = 0; p < a.ids.size(); ++p) differ += a.ids[p] != b.ids[p];
   std::printf("cube: %zu of %zu px differ\n", differ, a.ids.size());
   EXPECT_LE(differ, 10u);
+}
+
+namespace {
+
+// CPU and GL images of g seen by cam with every edge as a feature (the hardest case for the
+// lines), and the share of pixels where they agree.
+double share_agreeing_with_gl(const MeshGeometry& g, const Camera& cam, bool all_edges, IdImage* cpu_image = nullptr) {
+  std::vector<FeatureEdge> features;
+  if (all_edges)
+    for (uint32_t i = 0; i < g.n_edges(); ++i) features.push_back({i, EdgeKind::Crease});
+  else
+    features = detect_edges(g, cam).features;
+  CpuIdRasterizer cpu(g);
+  GlIdRasterizer gl(g);
+  const IdImage a = cpu.render(cam, features, 1.0), b = gl.render(cam, features, 1.0);
+  for (uint32_t id : a.ids) EXPECT_LE(id, a.n_faces + features.size()) << "not an ID of this scene";
+  if (cpu_image) *cpu_image = a;
+  return agreement(b, a).all;
+}
+
+}  // namespace
+
+// The eye inside a sphere, near its surface: nearly every triangle behind the eye crosses the
+// near plane and is clipped; the image is GL's on nearly every pixel.
+TEST(cpu_id_image, near_plane_crossings_are_clipped_as_gl) {
+  const MeshGeometry g = geometry_of({{make_uv_sphere(0.5, 48, 24)}});
+  const Camera cam = look_at(g, {0.0, -0.49, 0.02}, {0.3, 0.0, 0.1}, 128, 96);
+  ASSERT_LT(cam.near_plane, 0.01);
+  const double share = share_agreeing_with_gl(g, cam, false);
+  std::printf("inside the sphere: %.5f of px agree with GL\n", share);
+  EXPECT_GE(share, 0.99);
+}
+
+// A face seen at a grazing angle (eye a hair above the cube's top face's plane) and a camera
+// just off a face looking along it.
+TEST(cpu_id_image, grazing_views_agree_with_gl) {
+  const MeshGeometry g = geometry_of({{make_cube(1.0)}});
+  for (const glm::dvec3 eye : {glm::dvec3(3.0, -0.2, 0.5001), glm::dvec3(0.3, -0.5001, 0.2)}) {
+    const Camera cam = look_at(g, eye, {0.0, 0.0, 0.5}, 160, 120);
+    const double share = share_agreeing_with_gl(g, cam, true);
+    std::printf("grazing from (%g, %g, %g): %.5f of px agree with GL\n", eye.x, eye.y, eye.z, share);
+    EXPECT_GE(share, 0.99);
+  }
+}
+
+// An edge seen exactly end-on projects to a point: no pixel, as with GL, and the image is
+// otherwise the same.
+TEST(cpu_id_image, edge_seen_end_on_draws_nothing) {
+  const MeshGeometry g = geometry_of({{make_cube(1.0)}});
+  uint32_t vertical = g.n_edges();  // the edge x = 0.5, y = -0.5, z from -0.5 to 0.5
+  for (uint32_t i = 0; i < g.n_edges(); ++i) {
+    const glm::dvec3 a = g.positions[g.edges[i].v0], b = g.positions[g.edges[i].v1];
+    if (a.x == 0.5 && b.x == 0.5 && a.y == -0.5 && b.y == -0.5) vertical = i;
+  }
+  ASSERT_LT(vertical, g.n_edges());
+  Camera cam = look_at(g, {0.5, -0.5, 3.0}, {0.5, -0.5, 0.0}, 64, 64);
+  cam.up = {0, 1, 0};
+  CpuIdRasterizer cpu(g);
+  GlIdRasterizer gl(g);
+  const std::vector<FeatureEdge> f = {{vertical, EdgeKind::Silhouette}};
+  const IdImage a = cpu.render(cam, f, 1.0), b = gl.render(cam, f, 1.0);
+  for (uint32_t id : a.ids) EXPECT_FALSE(a.is_feature(id));
+  EXPECT_GE(agreement(b, a).all, 0.999);
+}
+
+// Zero-area triangles (collinear corners, a repeated corner) and a zero-length feature edge
+// draw nothing and disturb nothing; the rest is drawn as GL draws it.
+TEST(cpu_id_image, degenerate_triangles_draw_nothing) {
+  MeshGeometry g = geometry_of({{make_cube(1.0)}});
+  const uint32_t n = uint32_t(g.positions.size());
+  g.positions.push_back({-0.6, -0.6, -0.6});
+  g.positions.push_back({0.0, 0.0, 0.0});
+  g.positions.push_back({0.6, 0.6, 0.6});  // collinear with the two before
+  g.faces.push_back({n, n + 1, n + 2});
+  g.faces.push_back({n, n, n + 1});
+  g.faces.push_back({n + 1, n + 1, n + 1});
+  g.face_normals.resize(g.faces.size(), glm::dvec3(0, 0, 1));
+  g.face_mesh.resize(g.faces.size(), 0u);
+  g.edges.push_back({n, n, MeshEdge::kNoFace, MeshEdge::kNoFace, 1.0});  // zero length
+  const Camera cam = look_at(g, {2.5, -2.5, 1.8}, glm::dvec3(0.0), 200, 200);
+  std::vector<FeatureEdge> f = detect_edges(g, cam).features;
+  f.push_back({uint32_t(g.n_edges() - 1), EdgeKind::Border});
+  CpuIdRasterizer cpu(g);
+  GlIdRasterizer gl(g);
+  const IdImage a = cpu.render(cam, f, 1.0), b = gl.render(cam, f, 1.0);
+  for (uint32_t id : a.ids) {
+    EXPECT_TRUE(id <= 12 || (a.is_feature(id) && a.feature_index(id) + 1 < f.size())) << id;
+  }
+  EXPECT_GE(agreement(b, a).all, 0.999);
+}
+
+// Positions relative to the bounding-box centre: a cube 1e-6 across and one 1e6 across far
+// from the origin give the unit cube's image (the camera scaled with them).
+TEST(cpu_id_image, tiny_and_huge_scales_give_the_same_image) {
+  const MeshGeometry unit = geometry_of({{make_cube(1.0)}});
+  const Camera unit_cam = look_at(unit, {2.5, -2.5, 1.8}, glm::dvec3(0.0), 256, 256);
+  const std::vector<FeatureEdge> f = detect_edges(unit, unit_cam).features;
+  CpuIdRasterizer r(unit);
+  const IdImage ref = r.render(unit_cam, f, 1.0);
+  for (const auto& [scale, offset] : {std::pair{1e-6, glm::dvec3(0.0)}, std::pair{1e6, glm::dvec3(3e6, -1e6, 2e6)},
+                                      std::pair{1e-6, glm::dvec3(1.0, 2.0, -1.0)}}) {
+    const MeshGeometry g = geometry_of({{make_cube(1.0), scale, offset}});
+    const Camera cam = look_at(g, offset + scale * glm::dvec3(2.5, -2.5, 1.8), offset, 256, 256);
+    CpuIdRasterizer cpu(g);
+    const IdImage img = cpu.render(cam, f, 1.0);
+    size_t differ = 0;
+    for (size_t p = 0; p < img.ids.size(); ++p) differ += img.ids[p] != ref.ids[p];
+    std::printf("cube scaled %g at (%g, %g, %g): %zu px differ from the unit cube's\n", scale, offset.x,
+                offset.y, offset.z, differ);
+    EXPECT_LE(differ, img.ids.size() / 1000) << scale;
+  }
+}
+
+// A 1×1 image: as GL draws it; an image beyond the limit is an input error, not an
+// allocation failure.
+TEST(cpu_id_image, one_pixel_and_too_large) {
+  const MeshGeometry g = geometry_of({{make_cube(1.0)}});
+  const Camera cam = look_at(g, {2.5, -2.5, 1.8}, glm::dvec3(0.0), 1, 1);
+  const DetectedEdges d = detect_edges(g, cam);
+  CpuIdRasterizer cpu(g);
+  GlIdRasterizer gl(g);
+  const IdImage a = cpu.render(cam, d.features, 1.0);
+  ASSERT_EQ(a.ids.size(), 1u);
+  // (At 1 px the faces' depth slope per pixel is the cube's whole depth: the offset pushes
+  // them to the far plane and the pixel stays background, in both.)
+  EXPECT_EQ(a.ids, gl.render(cam, d.features, 1.0).ids);
+  const Camera big = look_at(g, {2.5, -2.5, 1.8}, glm::dvec3(0.0), 8193, 10);
+  EXPECT_THROW(cpu.render(big, {}, 2.0), InputError);
+}
+
+// The scene's renderers make the CPU rasterizer when asked for, and its frames draw the same
+// lines as the GL one's to within a pixel.
+TEST(cpu_id_image, scene_renderers_make_it_when_chosen) {
+  const MeshGeometry g = geometry_of({{make_cube(1.0)}});
+  FrameOptions opt;
+  opt.visibility.id_raster = IdRaster::Cpu;
+  const RendererNeeds needs = renderer_needs(opt);
+  EXPECT_EQ(needs.id_raster, IdRaster::Cpu);
+  EXPECT_FALSE(needs_gl(needs));
+  SceneRenderers r(g, needs);
+  ASSERT_TRUE(r.has_ids());
+  EXPECT_NE(dynamic_cast<CpuIdRasterizer*>(&r.ids()), nullptr);
+  opt.visibility.id_raster = IdRaster::Gl;
+  EXPECT_TRUE(needs_gl(renderer_needs(opt)));
+  EXPECT_NE(dynamic_cast<GlIdRasterizer*>(&SceneRenderers(g, opt).ids()), nullptr);
 }
