@@ -58,10 +58,17 @@ void run_on_threads(int n, const Work& work) {
   for (std::thread& h : helpers) h.join();
 }
 
-// The part [begin, end) of n items that thread t of n_threads takes.
-std::pair<size_t, size_t> share(size_t n, int t, int n_threads) {
-  return {n * size_t(t) / size_t(n_threads), n * size_t(t + 1) / size_t(n_threads)};
+// Runs chunk(c) for c in [0, n_chunks) on n threads, each taking the next chunk left, so a
+// thread that starts late (a loaded machine) finds less to do instead of being waited for.
+template <class Chunk>
+void run_chunks(int n_threads, size_t n_chunks, const Chunk& chunk) {
+  std::atomic<size_t> next{0};
+  run_on_threads(std::clamp(n_threads, 1, int(std::max<size_t>(1, n_chunks))), [&](int) {
+    for (size_t c; (c = next.fetch_add(1)) < n_chunks;) chunk(c);
+  });
 }
+
+constexpr size_t kSetupChunk = 4096;  // vertices or faces a thread sets up at a time
 
 std::vector<glm::dvec3> positions_relative_to(const MeshGeometry& g, glm::dvec3 origin) {
   std::vector<glm::dvec3> out;
@@ -80,7 +87,7 @@ struct CpuIdRasterizer::Impl {
   int threads = 1;
   // Scratch, kept between frames.
   std::vector<cpu_raster::Vertex> vertices;
-  std::vector<std::vector<cpu_raster::Triangle>> triangles;  // set up by each thread, in face order
+  std::vector<std::vector<cpu_raster::Triangle>> triangles;  // set up per chunk of faces, in order
   std::vector<std::vector<cpu_raster::Line>> lines;          // (one list)
   Bins<cpu_raster::Triangle> triangle_bins;
   Bins<cpu_raster::Line> line_bins;
@@ -134,16 +141,17 @@ IdImage CpuIdRasterizer::render(const Camera& cam, const std::vector<FeatureEdge
   // and set up, each thread a run of faces into its own list.
   const glm::dmat4 mvp = cam.view_projection() * glm::translate(glm::dmat4(1.0), m.origin);
   m.vertices.resize(m.positions.size());
-  m.triangles.resize(size_t(n_threads));
-  run_on_threads(n_threads, [&](int t) {
-    const auto [v0, v1] = share(m.positions.size(), t, n_threads);
+  run_chunks(n_threads, (m.positions.size() + kSetupChunk - 1) / kSetupChunk, [&](size_t c) {
+    const size_t v0 = c * kSetupChunk, v1 = std::min(m.positions.size(), v0 + kSetupChunk);
     for (size_t v = v0; v < v1; ++v)
       m.vertices[v] = cpu_raster::make_vertex(mvp * glm::dvec4(m.positions[v], 1.0), W, H);
   });
-  run_on_threads(n_threads, [&](int t) {
-    std::vector<cpu_raster::Triangle>& out = m.triangles[size_t(t)];
+  const size_t face_chunks = (m.faces.size() + kSetupChunk - 1) / kSetupChunk;
+  m.triangles.resize(face_chunks);
+  run_chunks(n_threads, face_chunks, [&](size_t c) {
+    std::vector<cpu_raster::Triangle>& out = m.triangles[c];
     out.clear();
-    const auto [f0, f1] = share(m.faces.size(), t, n_threads);
+    const size_t f0 = c * kSetupChunk, f1 = std::min(m.faces.size(), f0 + kSetupChunk);
     for (size_t f = f0; f < f1; ++f) {
       const glm::uvec3& c = m.faces[f];
       cpu_raster::setup_triangle(m.vertices[c[0]], m.vertices[c[1]], m.vertices[c[2]], uint32_t(f + 1), W, H,

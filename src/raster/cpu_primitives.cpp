@@ -123,10 +123,10 @@ void setup_snapped(int64_t (&X)[3], int64_t (&Y)[3], double (&z)[3], uint32_t id
   const double x0 = double(X[0]) * s, y0 = double(Y[0]) * s;
   const double x1 = double(X[1]) * s - x0, y1 = double(Y[1]) * s - y0;
   const double x2 = double(X[2]) * s - x0, y2 = double(Y[2]) * s - y0;
-  const double a2 = double(area2) * s * s;
+  const double inv_a2 = 1.0 / (double(area2) * s * s);
   const double z1 = z[1] - z[0], z2 = z[2] - z[0];
-  t.dzdx = (z1 * y2 - z2 * y1) / a2;
-  t.dzdy = (z2 * x1 - z1 * x2) / a2;
+  t.dzdx = (z1 * y2 - z2 * y1) * inv_a2;
+  t.dzdy = (z2 * x1 - z1 * x2) * inv_a2;
   const double slope = std::max(std::abs(t.dzdx), std::abs(t.dzdy));
   const double zmax = std::max({std::abs(z[0]), std::abs(z[1]), std::abs(z[2])});
   const double offset = factor * slope + units * float_depth_step(zmax);

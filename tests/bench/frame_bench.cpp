@@ -28,6 +28,7 @@ struct Fixture {
   PreparedScene scene;
   std::unique_ptr<SceneRenderers> renderers;  // the ID rasterizer (OpenGL)
   std::unique_ptr<SceneRenderers> cpu;        // the CPU ID rasterizer, made when first asked for
+  std::unique_ptr<SceneRenderers> cpu1;       // ... drawing on one thread
 };
 
 // The scene of the command: fitted mesh, eye (2.5,-2.5,1.8), z up, fov 35, 512².
@@ -64,13 +65,15 @@ void frame(benchmark::State& state, const std::string& name, const std::string& 
   const Camera& cam = f->scene.camera;
   const DetectedEdges detected = detect_edges(g, cam);
   const bool on_cpu = stage.rfind("cpu_", 0) == 0;
+  const bool one_thread = stage == "cpu1_id_image";  // the CPU rasterizer on one thread
   if (on_cpu && !f->cpu) {
     RendererNeeds needs;
     needs.id_image = true;
     needs.id_raster = IdRaster::Cpu;
     f->cpu = std::make_unique<SceneRenderers>(g, needs);
   }
-  SceneRenderers& renderers = on_cpu ? *f->cpu : *f->renderers;
+  if (one_thread && !f->cpu1) f->cpu1 = std::make_unique<SceneRenderers>(g, std::make_unique<CpuIdRasterizer>(g, 1), RendererNeeds{});
+  SceneRenderers& renderers = one_thread ? *f->cpu1 : on_cpu ? *f->cpu : *f->renderers;
   IdRasterizer& ids = renderers.ids();
   FrameOptions opt;
   opt.visibility.id_raster = on_cpu ? IdRaster::Cpu : IdRaster::Gl;
@@ -79,7 +82,7 @@ void frame(benchmark::State& state, const std::string& name, const std::string& 
   for (auto _ : state) {
     if (stage == "detect") {
       benchmark::DoNotOptimize(detect_edges(g, cam));
-    } else if (stage == "id_image" || stage == "cpu_id_image") {
+    } else if (stage == "id_image" || stage == "cpu_id_image" || one_thread) {
       benchmark::DoNotOptimize(ids.render(cam, detected.features, 1.0));
     } else if (stage == "visibility") {
       benchmark::DoNotOptimize(visible_segments(img, g, cam, detected.features));
@@ -91,12 +94,12 @@ void frame(benchmark::State& state, const std::string& name, const std::string& 
 
 void register_all() {
   for (const char* mesh : {"triceratops", "fandisk", "armadillo"})
-    for (const char* stage : {"detect", "id_image", "cpu_id_image", "visibility", "frame", "cpu_frame"}) {
+    for (const char* stage : {"detect", "id_image", "cpu_id_image", "cpu1_id_image", "visibility", "frame", "cpu_frame"}) {
       auto* b = benchmark::RegisterBenchmark((std::string(mesh) + "/" + stage).c_str(),
                                              [=](benchmark::State& s) { frame(s, mesh, stage); });
       b->Arg(512)->Unit(benchmark::kMillisecond);
       const std::string st = stage;
-      if (st == "id_image" || st == "cpu_id_image" || st == "visibility") b->Arg(2048)->Arg(4096)->Arg(8192);
+      if (st.find("id_image") != std::string::npos || st == "visibility") b->Arg(2048)->Arg(4096)->Arg(8192);
     }
 }
 
