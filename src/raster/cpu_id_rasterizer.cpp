@@ -85,6 +85,7 @@ struct CpuIdRasterizer::Impl {
   std::vector<glm::uvec3> faces;
   std::vector<glm::uvec2> edge_vertices;  // v0, v1 of each MeshGeometry edge
   int threads = 1;
+  bool threads_given = false;  // else only for large images
   // Scratch, kept between frames.
   std::vector<cpu_raster::Vertex> vertices;
   std::vector<std::vector<cpu_raster::Triangle>> triangles;  // set up per chunk of faces, in order
@@ -103,6 +104,7 @@ CpuIdRasterizer::CpuIdRasterizer(const MeshGeometry& g, int threads) : impl_(std
   for (const MeshEdge& e : g.edges) m.edge_vertices.emplace_back(e.v0, e.v1);
   const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
   m.threads = threads > 0 ? threads : std::min(kDefaultMaxThreads, cores);
+  m.threads_given = threads > 0;
 }
 
 CpuIdRasterizer::~CpuIdRasterizer() = default;
@@ -135,7 +137,8 @@ IdImage CpuIdRasterizer::render(const Camera& cam, const std::vector<FeatureEdge
 
   const int band_rows = std::clamp(kBandPixels / W, 1, H);
   const int n_bands = (H + band_rows - 1) / band_rows;
-  const int n_threads = std::clamp(m.threads, 1, n_bands);
+  const bool large = double(W) * double(H) > double(kThreadedMinPixels);
+  const int n_threads = std::clamp(m.threads_given || large ? m.threads : 1, 1, n_bands);
 
   // Setup: every vertex to clip space (and window, when inside) once, then the faces clipped
   // and set up, each thread a run of faces into its own list.
