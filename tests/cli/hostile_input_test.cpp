@@ -138,8 +138,11 @@ INSTANTIATE_TEST_SUITE_P(
         Hostile{"eye_trailing_comma", tetrahedron(), "tet.off --eye 1,2,3, -o out.svg", "'--eye'", "expected 3 numbers"},
         Hostile{"eye_overflows", tetrahedron(), "tet.off --eye 1e200,1e200,1e200 -o out.svg", "'--eye'",
                 "too far apart"},
-        Hostile{"id_image_over_gl_limit", tetrahedron(), "tet.off --size 9000x9000 --id-scale 2 -o out.svg",
-                "tet.off", "more than the OpenGL limit of"},
+        Hostile{"id_image_over_gl_limit", tetrahedron(),
+                "tet.off --size 9000x9000 --id-scale 2 --id-raster gl -o out.svg", "tet.off",
+                "more than the OpenGL limit of"},
+        Hostile{"id_image_over_cpu_limit", tetrahedron(), "tet.off --size 9000x9000 --id-scale 2 --id-raster cpu -o out.svg",
+                "tet.off", "more than the CPU rasterizer's limit of 16384 px"},
         Hostile{"outputs_one_unwritable", tetrahedron(), "tet.off -o out.svg -o tet.off/b.svg", "tet.off/b.svg",
                 "tet.off"}),
     [](const testing::TestParamInfo<Hostile>& i) { return std::string(i.param.name); });
