@@ -20,7 +20,7 @@ enum class IdRaster : uint8_t {
 /// The ID-image method (hybrid paper §5.1).
 struct VisibilityOptions {
   /// Who draws the ID image (--id-raster, <visibility id-raster>).
-  IdRaster id_raster = IdRaster::Gl;
+  IdRaster id_raster = IdRaster::Cpu;
   /// An edge "shows up" at a point when its ID is found there or within this distance
   /// along the image-space perpendicular (the paper: "within two pixels in practice").
   int probe_px = 2;  // [ID-image px]

@@ -12,6 +12,7 @@
 
 #include "core/errors.h"
 #include "core/limits.h"
+#include "core/parallel.h"
 #include "core/tolerances.h"
 #include "raster/cpu_primitives.h"
 
@@ -84,7 +85,7 @@ struct CpuIdRasterizer::Impl {
   std::vector<glm::dvec3> positions;  // relative to origin
   std::vector<glm::uvec3> faces;
   std::vector<glm::uvec2> edge_vertices;  // v0, v1 of each MeshGeometry edge
-  int threads = 1;
+  int threads = 0;             // 0: the process's thread count (core/parallel.h)
   bool threads_given = false;  // else only for large images
   // Scratch, kept between frames.
   std::vector<cpu_raster::Vertex> vertices;
@@ -102,8 +103,7 @@ CpuIdRasterizer::CpuIdRasterizer(const MeshGeometry& g, int threads) : impl_(std
   m.faces = g.faces;
   m.edge_vertices.reserve(g.edges.size());
   for (const MeshEdge& e : g.edges) m.edge_vertices.emplace_back(e.v0, e.v1);
-  const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
-  m.threads = threads > 0 ? threads : std::min(kDefaultMaxThreads, cores);
+  m.threads = threads;
   m.threads_given = threads > 0;
 }
 
@@ -138,7 +138,7 @@ IdImage CpuIdRasterizer::render(const Camera& cam, const std::vector<FeatureEdge
   const int band_rows = std::clamp(kBandPixels / W, 1, H);
   const int n_bands = (H + band_rows - 1) / band_rows;
   const bool large = double(W) * double(H) > double(kThreadedMinPixels);
-  const int n_threads = std::clamp(m.threads_given || large ? m.threads : 1, 1, n_bands);
+  const int n_threads = std::clamp(m.threads_given ? m.threads : large ? thread_count() : 1, 1, n_bands);
 
   // Setup: every vertex to clip space (and window, when inside) once, then the faces clipped
   // and set up, each thread a run of faces into its own list.

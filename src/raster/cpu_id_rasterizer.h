@@ -20,11 +20,10 @@ class CpuIdRasterizer final : public IdRasterizer {
   /// Pixels of one band (rows × width, at least one row): its float depth buffer and IDs,
   /// 512 KiB, stay in the core's cache while the band's triangles are drawn.
   static constexpr int kBandPixels = 1 << 16;
-  /// Threads used when none are asked for: at most this many (and the machine's cores),
-  /// and only for images of more than kThreadedMinPixels: below, waking a second thread on
-  /// the shared 2-core machines cost more than it saved (docs/performance.md: at 512² and
-  /// 2048² one thread was faster, at 4096² and 8192² two).
-  static constexpr int kDefaultMaxThreads = 2;
+  /// Threads used when none are asked for: the process's (--threads, core/parallel.h), and
+  /// only for images of more than kThreadedMinPixels: below, waking a second thread on the
+  /// shared 2-core machines cost more than it saved (docs/performance.md: at 512² and 2048²
+  /// one thread was faster, at 4096² and 8192² two).
   static constexpr long kThreadedMinPixels = 1L << 23;  // [ID px], between 2048² and 4096²
 
   /// Keeps g's positions (relative to its bounding-box centre, in double), faces and edges'

@@ -280,7 +280,7 @@ void draw_line(const Line& l, const Band& band) {
     if (std::abs(ub - c) + std::abs(vb - (m + 0.5)) < 0.5) continue;
     if (m < (x_major ? band.row0 : 0) || m >= minor_limit) continue;
     const int i = x_major ? k : int(m), j = x_major ? int(m) : k;
-    const double t = std::clamp((c - ua) / (ub - ua), 0.0, 1.0);
+    const double t = (c - ua) / (ub - ua);
     const float z = float(std::clamp(l.za + t * (l.zb - l.za), 0.0, 1.0));
     const size_t p = size_t(j - band.row0) * size_t(band.width) + size_t(i);
     if (z <= band.depth[p]) {

@@ -30,12 +30,15 @@ TEST(gl_loading, commands_that_draw_no_opengl_image_never_load_osmesa) {
   const std::string dir = inkline::test::fresh_dir("gl-loading");
   EXPECT_FALSE(loads_osmesa("--help", dir));
   EXPECT_FALSE(loads_osmesa("render --help", dir));
+  EXPECT_FALSE(loads_osmesa("render '" + kTriceratops + "' --fit -q -o still.svg", dir))
+      << "the default ID image is drawn by the CPU rasterizer";
   EXPECT_FALSE(loads_osmesa("render '" + kTriceratops + "' --fit --visibility exact -q -o exact.svg", dir));
   EXPECT_FALSE(loads_osmesa("diff exact.svg exact.svg", dir));
 }
 
-TEST(gl_loading, hatching_loads_it_for_its_tone_images) {
+TEST(gl_loading, hatching_or_the_gl_id_image_loads_it_when_drawn) {
   if (!fs::exists(kTriceratops)) GTEST_SKIP() << "run ./setup.sh build";
   const std::string dir = inkline::test::fresh_dir("gl-loading-needed");
+  EXPECT_TRUE(loads_osmesa("render '" + kTriceratops + "' --fit --id-raster gl -q -o gl.svg", dir));
   EXPECT_TRUE(loads_osmesa("render '" + kTriceratops + "' --fit --visibility exact --hatch -q -o hatched.svg", dir));
 }
