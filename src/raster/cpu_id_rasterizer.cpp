@@ -177,9 +177,13 @@ IdImage CpuIdRasterizer::render(const Camera& cam, const std::vector<FeatureEdge
 
   if (m.depth.size() < size_t(n_threads)) m.depth.resize(size_t(n_threads));
   for (int t = 0; t < n_threads; ++t) m.depth[size_t(t)].resize(size_t(band_rows) * size_t(W));
+  // Each thread marks the features its bands show while their pixels are in its cache.
+  std::vector<std::vector<uint8_t>> shown(size_t(n_threads), std::vector<uint8_t>(features.size(), 0));
   std::atomic<int> next_band{0};
   run_on_threads(n_threads, [&](int thread) {  // whole bands, each alone: any order gives the same image
     float* depth = m.depth[size_t(thread)].data();
+    uint8_t* mark = shown[size_t(thread)].data();
+    const uint32_t first_feature = img.n_faces + 1, n_features = uint32_t(features.size());
     for (int b; (b = next_band.fetch_add(1)) < n_bands;) {
       cpu_raster::Band band;
       band.width = W;
@@ -192,8 +196,15 @@ IdImage CpuIdRasterizer::render(const Camera& cam, const std::vector<FeatureEdge
         cpu_raster::draw_triangle(*m.triangle_bins.items[i], band);
       for (uint32_t i = m.line_bins.start[size_t(b)]; i < m.line_bins.start[size_t(b) + 1]; ++i)
         cpu_raster::draw_line(*m.line_bins.items[i], band);
+      if (m.line_bins.start[size_t(b)] == m.line_bins.start[size_t(b) + 1]) continue;  // no line here
+      const uint32_t* const end = band.ids + size_t(band.row1 - band.row0) * size_t(W);
+      for (const uint32_t* id = band.ids; id != end; ++id)
+        if (*id - first_feature < n_features) mark[*id - first_feature] = 1;  // (faces, 0 wrap)
     }
   });
+  img.feature_shown = std::move(shown[0]);
+  for (size_t t = 1; t < shown.size(); ++t)
+    for (size_t k = 0; k < features.size(); ++k) img.feature_shown[k] |= shown[t][k];
   return img;
 }
 

@@ -15,6 +15,10 @@ struct IdImage {
   double scale_y = 1.0;        // ID px per output px, vertically
   uint32_t n_faces = 0;        // IDs 1..n_faces are faces; n_faces + 1 + k is feature k
   std::vector<uint32_t> ids;   // row-major, row 0 at the top (image-space convention)
+  /// When not empty, one entry per feature drawn: 1 when it has at least one pixel in ids
+  /// (a rasterizer that can tell while the pixels are in its cache fills it; the
+  /// visibility stage scans ids otherwise).
+  std::vector<uint8_t> feature_shown;
 
   uint32_t at(int x, int y) const {
     return (x < 0 || y < 0 || x >= width || y >= height) ? kBackground

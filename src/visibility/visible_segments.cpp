@@ -15,26 +15,35 @@ namespace {
 constexpr size_t kMinPixelsPerBand = size_t(1) << 18;
 constexpr size_t kMinEdgesPerChunk = 128;
 
+// The features of img with at least one pixel: bands of the image on the threads, each
+// marking its own copy; the copies are joined.
+std::vector<uint8_t> features_in(const IdImage& img, size_t n_features) {
+  const Chunks bands = split_work(img.ids.size(), kMinPixelsPerBand);
+  std::vector<std::vector<uint8_t>> band_L(bands.count, std::vector<uint8_t>(n_features, 0));
+  run_chunks(bands, [&](size_t band) {
+    // (Locals: a byte store may alias anything, so members would be read again per pixel.)
+    uint8_t* mark = band_L[band].data();
+    const uint32_t first = img.n_faces + 1, n = uint32_t(n_features);
+    const uint32_t* id = img.ids.data() + bands.begin(band);
+    const uint32_t* const end = img.ids.data() + bands.end(band);
+    for (; id != end; ++id)
+      if (*id - first < n) mark[*id - first] = 1;  // (unsigned: a face or 0 wraps past n)
+  });
+  std::vector<uint8_t> in_L = std::move(band_L[0]);
+  for (size_t b = 1; b < bands.count; ++b)
+    for (size_t k = 0; k < in_L.size(); ++k) in_L[k] |= band_L[b][k];
+  return in_L;
+}
+
 }  // namespace
 
 VisibleSegments visible_segments(const IdImage& img, const MeshGeometry& g, const Camera& cam,
                                  const std::vector<FeatureEdge>& features,
                                  const VisibilityOptions& opt) {
-  // Build L: the feature edges that contributed at least one pixel (bands of the image on the
-  // threads, each marking its own copy; the copies are joined).
-  const Chunks bands = split_work(img.ids.size(), kMinPixelsPerBand);
-  std::vector<std::vector<uint8_t>> band_L(bands.count, std::vector<uint8_t>(features.size(), 0));
-  run_chunks(bands, [&](size_t band) {
-    std::vector<uint8_t>& mark = band_L[band];
-    for (size_t i = bands.begin(band); i < bands.end(band); ++i) {
-      const uint32_t id = img.ids[i];
-      if (img.is_feature(id) && img.feature_index(id) < mark.size())
-        mark[img.feature_index(id)] = 1;
-    }
-  });
-  std::vector<uint8_t> in_L = std::move(band_L[0]);
-  for (size_t b = 1; b < bands.count; ++b)
-    for (size_t k = 0; k < in_L.size(); ++k) in_L[k] |= band_L[b][k];
+  // Build L: the feature edges that contributed at least one pixel, as the rasterizer found
+  // them while drawing, or else by scanning the image.
+  const std::vector<uint8_t> in_L =
+      img.feature_shown.size() == features.size() ? img.feature_shown : features_in(img, features.size());
 
   const glm::dmat4 vp = cam.view_projection();
   const double W = img.width, H = img.height;  // [ID px]
