@@ -42,7 +42,7 @@ own visible segments, what linking costs the exact mode).
   --sizes N,M       square output sizes in px (default 512,2048)
   --scales K,..     id-scales (default 0.5,1,2,4)
   --reps N          frames timed per setting, median reported (default 5)
-  --id-raster R     what draws the ID images: gl (default) or cpu
+  --id-raster R     what draws the ID images: cpu (default, as inkline render) or gl
   --out FILE.md     write the table there too
   --plot FILE.png   draw time against the segments' F1 at 1 px
   --plot-drawn FILE.png
@@ -133,7 +133,7 @@ int bench_accuracy_command(int argc, char** argv) {
   std::vector<int> sizes = {512, 2048};
   std::vector<double> scales = {0.5, 1, 2, 4};
   int reps = 5;
-  IdRaster id_raster = IdRaster::Gl;
+  IdRaster id_raster = VisibilityOptions{}.id_raster;  // render's default
   std::string out_path, plot_path, plot_drawn_path;
   std::vector<std::string> args(argv + 1, argv + argc);
   for (size_t i = 0; i < args.size(); ++i) {

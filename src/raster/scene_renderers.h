@@ -18,7 +18,7 @@ namespace inkline {
 /// What a scene's frames draw with OpenGL.
 struct RendererNeeds {
   bool id_image = false;  // visibility from the ID reference image
-  IdRaster id_raster = IdRaster::Gl;  // ... drawn by OpenGL or on the CPU (no GL context)
+  IdRaster id_raster = VisibilityOptions{}.id_raster;  // ... drawn on the CPU (no GL) or by OpenGL
   bool shading = false;   // tone and direction images (hatching)
   ToneOptions tone;       // the tone renderer's, when shading
 };
