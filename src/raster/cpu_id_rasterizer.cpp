@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <limits>
 #include <string>
 #include <system_error>
 #include <thread>
@@ -120,19 +119,13 @@ void CpuIdRasterizer::move_to(const MeshGeometry& g) {
 IdImage CpuIdRasterizer::render(const Camera& cam, const std::vector<FeatureEdge>& features,
                                 double id_scale) {
   Impl& m = *impl_;
-  IdImage img;
-  img.width = std::max(1, int(std::lround(cam.width * id_scale)));
-  img.height = std::max(1, int(std::lround(cam.height * id_scale)));
-  img.scale_x = double(img.width) / cam.width;
-  img.scale_y = double(img.height) / cam.height;
-  img.n_faces = uint32_t(m.faces.size());
+  IdImage img = empty_id_image(cam, id_scale, m.faces.size());
   const int limit = limits::kMaxCpuIdImageSidePx;
   if (img.width > limit || img.height > limit)
     throw InputError("ID image of " + std::to_string(img.width) + "x" + std::to_string(img.height) +
                      " px exceeds the CPU rasterizer's limit of " + std::to_string(limit) +
                      " px a side: lower --id-scale or --size");
-  if (double(m.faces.size()) + double(features.size()) + 1.0 > double(std::numeric_limits<uint32_t>::max()))
-    throw InputError("scene has too many faces and edges for 32-bit IDs");
+  check_id_count(m.faces.size(), features.size());
   const int W = img.width, H = img.height;
 
   const int band_rows = std::clamp(kBandPixels / W, 1, H);

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -109,15 +108,9 @@ IdImage GlIdRasterizer::render(const Camera& cam, const std::vector<FeatureEdge>
   context.make_current();
   Impl& m = *impl_;
 
-  IdImage img;
-  img.width = std::max(1, int(std::lround(cam.width * id_scale)));
-  img.height = std::max(1, int(std::lround(cam.height * id_scale)));
-  img.scale_x = double(img.width) / cam.width;
-  img.scale_y = double(img.height) / cam.height;
-  img.n_faces = uint32_t(m.n_faces);
+  IdImage img = empty_id_image(cam, id_scale, m.n_faces);
   gl::check_size("ID image", img.width, img.height, ": lower --id-scale or --size");
-  if (double(m.n_faces) + double(features.size()) + 1.0 > double(std::numeric_limits<uint32_t>::max()))
-    throw InputError("scene has too many faces and edges for 32-bit IDs");
+  check_id_count(m.n_faces, features.size());
 
   // Drawn in tiles of at most tile_side px a side through one framebuffer of that size: each
   // tile keeps the whole image's viewport, shifted by whole pixels, so that every pixel is

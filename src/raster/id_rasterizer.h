@@ -1,7 +1,9 @@
 #pragma once
-// What makes ID reference images: the plug point for ID rasterizers. The OpenGL one
-// (gl_id_rasterizer.h) draws with OSMesa; another (a software rasterizer, a GPU context)
-// implements this and the pipeline takes it unchanged.
+// What makes ID reference images: the plug point for ID rasterizers. The CPU one
+// (cpu_id_rasterizer.h, the default) draws without OpenGL, the OpenGL one
+// (gl_id_rasterizer.h) with OSMesa; another (a GPU context) implements this and the pipeline
+// takes it unchanged.
+#include <cstddef>
 #include <vector>
 
 #include "core/camera.h"
@@ -27,5 +29,13 @@ class IdRasterizer {
   /// an animation): what later images draw.
   virtual void move_to(const MeshGeometry& g) = 0;
 };
+
+/// The image an IdRasterizer::render fills, before its pixels: id_scale × the camera's output
+/// size (at least 1 px a side), its scales and face count (ids left empty).
+IdImage empty_id_image(const Camera& cam, double id_scale, size_t n_faces);
+
+/// Throws InputError when n_faces faces and n_features features (and the background) would
+/// not all have 32-bit IDs.
+void check_id_count(size_t n_faces, size_t n_features);
 
 }  // namespace inkline

@@ -42,8 +42,9 @@ VisibleSegments visible_segments(const IdImage& img, const MeshGeometry& g, cons
                                  const VisibilityOptions& opt) {
   // Build L: the feature edges that contributed at least one pixel, as the rasterizer found
   // them while drawing, or else by scanning the image.
-  const std::vector<uint8_t> in_L =
-      img.feature_shown.size() == features.size() ? img.feature_shown : features_in(img, features.size());
+  const bool marked = img.feature_shown.size() == features.size();
+  const std::vector<uint8_t> scanned = marked ? std::vector<uint8_t>() : features_in(img, features.size());
+  const std::vector<uint8_t>& in_L = marked ? img.feature_shown : scanned;
 
   const glm::dmat4 vp = cam.view_projection();
   const double W = img.width, H = img.height;  // [ID px]
