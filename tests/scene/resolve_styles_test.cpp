@@ -13,8 +13,10 @@ using namespace inkline;
 
 namespace {
 
+// Each scene in a folder of its own: the tests of this file run at once under ctest -j, and
+// one rewriting the style files another is reading made it fail now and then.
 std::string scene_file(const std::string& name, const std::string& body) {
-  const auto dir = std::filesystem::temp_directory_path() / "inkline-scene-styles-test";
+  const auto dir = std::filesystem::temp_directory_path() / ("inkline-scene-styles-test-" + name);
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "wiggle.txt") << "0 0\n1 0.5\n-1 -0.5\n";
   std::ofstream(dir / "alpha.txt") << "1 0.5 0\n";
