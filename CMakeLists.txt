@@ -56,7 +56,7 @@ add_subdirectory(export)
 
 # The command-line program: its parsing and subcommands in a library the tests link too.
 add_library(inkline_cli STATIC src/cli/options.cpp src/cli/render_command.cpp src/cli/progress.cpp
-  src/cli/diff_command.cpp src/cli/bench_accuracy.cpp)
+  src/cli/diff_command.cpp src/cli/bench_accuracy.cpp src/cli/plan_command.cpp)
 target_link_libraries(inkline_cli PUBLIC inkline_core inkline_export)
 target_compile_definitions(inkline_cli PRIVATE INKLINE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_executable(inkline src/cli/main.cpp)

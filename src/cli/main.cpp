@@ -10,6 +10,7 @@
 #include "cli/bench_accuracy.h"
 #include "cli/diff_command.h"
 #include "cli/options.h"
+#include "cli/plan_command.h"
 #include "cli/render_command.h"
 #include "core/errors.h"
 
@@ -52,6 +53,7 @@ int main(int argc, char** argv) {
   try {
     if (argc == 1) return first_run();
     if (std::string(argv[1]) == "diff") return diff_command(argc - 1, argv + 1);
+    if (std::string(argv[1]) == "plan") return plan_command(argc - 1, argv + 1);
     if (std::string(argv[1]) == "bench-accuracy") return bench_accuracy_command(argc - 1, argv + 1);
     const CliCommand cmd = parse_command_line(argc, argv);
     switch (cmd.kind) {

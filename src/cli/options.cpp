@@ -21,6 +21,9 @@ Usage:
                                every setting: flag, scene attribute, default, range
   inkline diff A.svg B.svg [--tol PX] [--min R] [--scale-b F] [--layer NAME] [--json]
                                compare two drawings (exit 0 same, 1 different)
+  inkline plan INPUT [options] --chunks N [--warmup K] [--slurm FILE]
+                               an animation split into chunks of frames: one render
+                               command per chunk (GNU parallel), or a Slurm array job
   inkline bench-accuracy [...] the speed / accuracy table of docs/accuracy.md
   inkline --help | --version
 

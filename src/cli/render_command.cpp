@@ -154,6 +154,15 @@ int render_sequence(const RenderArgs& args, const Scene& scene, const PreparedSc
   std::vector<FrameStats> stats;
   std::vector<std::string> written;
   Progress progress(count, progress_shown);
+  // --warmup: the frames before the first, rendered unwritten for the state they hand on
+  // (a frame that hands on nothing is not rendered: the frames after it do not depend on it).
+  Timer warmup_timer;
+  if (carries_state(opt))
+    for (int k = plan.warmup_first; k < plan.frames.first; ++k) {
+      sequence.render(k, renderers);
+      ++seq.warmup_frames;
+    }
+  seq.warmup_ms = warmup_timer.ms();
   Timer frames_timer;
   for (int k = plan.frames.first; k <= plan.frames.last; ++k) {
     if (done_already(k)) {

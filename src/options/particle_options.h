@@ -48,6 +48,13 @@ struct ParticleOptions {
   double weight_previous = 2.0, weight_adjacent_edges = 1.5, weight_direction = 2.0,
          weight_pixels = 1.5;  // [1]
   double link_threshold = 3.5;  // [1]
+  /// Each frame, a path's carried phase moves this share of the way (on the circle of the
+  /// period) toward the phase a path without a frame before gets: its pattern started at the
+  /// path's beginning. Not in the paper: it makes the carried phases forget where a run
+  /// started, so that a chunk of an animation started later (--warmup, docs/distributed.md)
+  /// agrees with an uninterrupted run after about ln(8) / settle frames (the difference down
+  /// to an eighth). 0: the phases never forget (the paper's).
+  double settle = 0.0;  // [1 / frame], in [0, 1]
   /// §7.2 "parasite" strokes: particles shorter than this are not drawn. 0 draws all.
   double min_particle_px = 0.0;  // [output px]
 };

@@ -156,7 +156,10 @@ PathPhaseStats path_phase(std::vector<Path>& paths, std::vector<Particle>& parti
       }
       k = e;
     }
-    const std::vector<double> kp = knot_phases(d, hb, P, sp);
+    std::vector<double> kp = knot_phases(d, hb, P, sp);
+    // The carried phase settles toward the pattern started at the path's beginning (phase =
+    // arc length, what a path without a frame before takes), a share of the way a frame.
+    for (size_t j = 0; j < kp.size(); ++j) kp[j] += opt.settle * phase::diff(kp[j], d[j], P);
     auto phase_at = [&](double s) {  // the path's unwrapped phase at arc length s
       if (kp.empty()) return s;
       if (s <= d.front()) return kp.front() - (d.front() - s);

@@ -1,5 +1,8 @@
 #include "pipeline/sequence.h"
 
+#include <algorithm>
+#include <cstdint>
+
 #include <glm/glm.hpp>
 
 #include "core/errors.h"
@@ -29,6 +32,7 @@ SequencePlan plan_sequence(const Scene& scene) {
     throw InputError(scene.source, "option '--frames': frames " + std::to_string(plan.frames.first) + "-" +
                                        std::to_string(plan.frames.last) + " reach outside the animation's frames " +
                                        std::to_string(plan.timeline.first) + "-" + std::to_string(plan.timeline.last));
+  plan.warmup_first = int(std::max<int64_t>(plan.timeline.first, int64_t(plan.frames.first) - scene.warmup_frames));
   return plan;
 }
 

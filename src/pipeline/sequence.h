@@ -19,6 +19,9 @@ namespace inkline {
 struct SequencePlan {
   FrameRange timeline;  // <animation frames>, else --frames
   FrameRange frames;    // --frames, else the timeline
+  /// The first frame rendered: frames.first, or up to --warmup frames before it within the
+  /// timeline; those before frames.first are rendered unwritten, for the state they hand on.
+  int warmup_first = 0;
 };
 
 /// Whether the scene is an animation (rendered frame by frame by Sequence) rather than a

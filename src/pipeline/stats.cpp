@@ -71,6 +71,8 @@ std::string stats_json(const std::vector<FrameStats>& frames, const SequenceStat
                                           {"total_ms", s.total_ms},
                                           {"load_ms", s.load_ms},
                                           {"gl_setup_ms", s.gl_setup_ms},
+                                          {"warmup_frames", double(s.warmup_frames)},
+                                          {"warmup_ms", s.warmup_ms},
                                           {"fps", s.frames_ms > 0.0 ? s.frames * 1000.0 / s.frames_ms : 0.0},
                                           {"fps_without_writing", render_ms > 0.0 ? s.frames * 1000.0 / render_ms : 0.0}});
   }

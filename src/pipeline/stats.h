@@ -33,11 +33,13 @@ struct SequenceStats {
   double total_ms = 0.0;     // the whole run, from the start of the process to the last file
   double frames_ms = 0.0;    // rendering and writing the frames (after load and GL set-up)
   double writing_ms = 0.0;   // of which writing files
+  int warmup_frames = 0;     // frames rendered unwritten before the first (--warmup)
+  double warmup_ms = 0.0;    // their time (before frames_ms)
 };
 
 /// {"frames": [{"frame": 1, "ms": {…}, "counts": {…}}, …]}, and for a sequence
-/// "sequence": {"frames", "total_ms", "load_ms", "gl_setup_ms", "fps" (frames per second of
-/// rendering and writing), "fps_without_writing"}.
+/// "sequence": {"frames", "total_ms", "load_ms", "gl_setup_ms", "warmup_frames", "warmup_ms",
+/// "fps" (frames per second of rendering and writing, after the warm-up), "fps_without_writing"}.
 std::string stats_json(const std::vector<FrameStats>& frames, const SequenceStats* sequence = nullptr);
 
 }  // namespace inkline

@@ -91,6 +91,9 @@ struct Scene {
   /// The frames rendered (--frames); none: the animation's timeline, or one still frame.
   bool has_render_frames = false;
   FrameRange render_frames;
+  /// --warmup: the frames before render_frames.first (within the timeline) rendered unwritten
+  /// first, for the state they hand on (a chunk of a longer animation, docs/distributed.md).
+  int warmup_frames = 0;
   OutputOptions output;
 };
 

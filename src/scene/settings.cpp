@@ -456,9 +456,9 @@ std::vector<Setting<Scene>> make_scene_settings() {
 
   // <animation>: the timeline and the shorthands; --frames picks the frames rendered.
   {
-    Setting<S> s = row<S>("animation", "frames", "", kAnimation, SettingType::Frames, "",
+    Setting<S> s = row<S>("animation", "frames", "--timeline", kAnimation, SettingType::Frames, "",
                           "the animation's timeline: its keys and shorthands run from the first "
-                          "to the last frame");
+                          "to the last frame (--frames picks the frames rendered from it)");
     s.set = [](S& sc, const string& text, const Complain& c) {
       sc.animation.frames = read_frames(text, c);
       sc.animation.has_frames = true;
@@ -477,6 +477,12 @@ std::vector<Setting<Scene>> make_scene_settings() {
     s.show = [](const S& sc) { return sc.has_render_frames ? show_frames(sc.render_frames) : string(); };
     t.push_back(std::move(s));
   }
+  t.push_back(whole<S>({"", "", "--warmup", kAnimation}, Range{0.0, double(limits::kMaxFrameNumber)}, "frames",
+                       "render up to this many frames before the first of --frames (within the "
+                       "timeline) unwritten, so that the state carried from frame to frame (dash "
+                       "phases, hatch strokes) is near an uninterrupted run's; from the "
+                       "timeline's first frame on, equal to it (docs/distributed.md)",
+                       [](auto& s) -> auto& { return s.warmup_frames; }));
   t.push_back(number<S>({"animation", "fps", "--fps", kAnimation}, Range{0.0, limits::kMaxFps, true, false},
                         "frames/s",
                         "frames per second of an animated SVG's playback, and the clock of a "
@@ -531,6 +537,12 @@ std::vector<Setting<Scene>> make_scene_settings() {
                         "coherence each frame (0: the phases never move, near 1: the period "
                         "returns to the style's at once)",
                         [](auto& s) -> auto& { return s.frame.particles.elasticity; }));
+  t.push_back(number<S>({"animation", "phase-settle", "--phase-settle", kAnimation}, Range{0.0, 1.0}, "",
+                        "coherent strokes: each frame, a carried phase moves this share of the way "
+                        "toward the pattern started at its path's beginning, so that a run started "
+                        "later (--warmup) agrees with an uninterrupted one after about ln(8) / this "
+                        "frames; 0: the phases never forget where the run started",
+                        [](auto& s) -> auto& { return s.frame.particles.settle; }));
   t.push_back(number<S>({"animation", "min-particle", "--min-particle", kAnimation}, px1000, "px",
                         "coherent periodic strokes: silhouette particles shorter than this are "
                         "not drawn (the paper's cure for parasite strokes; it also drops small "
