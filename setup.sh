@@ -18,8 +18,12 @@ PACKAGES=(build-essential cmake ninja-build pkg-config
           libopenmesh-dev libcgal-dev libglm-dev libosmesa6-dev libcairo2-dev libpugixml-dev
           libgtest-dev libbenchmark-dev libcgal-demo)
 # Only the tests use these: chromium plays the animated SVG of a sequence, poppler-utils'
-# pdfinfo counts a sequence PDF's pages and measures pages, inkscape reads the layers back.
-TEST_PACKAGES=(chromium poppler-utils inkscape)
+# pdfinfo counts a sequence PDF's pages and measures pages, inkscape reads the layers back;
+# tests/distributed runs `inkline plan` chunks on a private single-node Slurm (slurm-wlm,
+# with a munged of its own: munge) and under GNU parallel (parallel), parses every frame
+# (libxml2-utils' xmllint), picks free ports (iproute2's ss) and finds processes (procps).
+TEST_PACKAGES=(chromium poppler-utils inkscape slurm-wlm munge parallel libxml2-utils iproute2
+               procps)
 # The fuzz targets are built with clang and run with libFuzzer (part of the test command).
 FUZZ_PACKAGES=(clang-14 libclang-rt-14-dev)
 

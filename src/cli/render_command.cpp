@@ -116,9 +116,10 @@ int render_still(const RenderArgs& args, const Scene& scene, const PreparedScene
   stats.counts.insert(stats.counts.end(), setup.extra.begin(), setup.extra.end());
   add_faces_dropped(stats, prepared);
   if (!args.stats_path.empty()) files.add(args.stats_path, stats_json({stats}));
-  const std::vector<std::string> written = files.commit();
-  if (!args.quiet)
-    for (const auto& p : written) std::cout << p << '\n';
+  files.commit([&](const std::vector<std::string>& written) {
+    if (!args.quiet)
+      for (const auto& p : written) std::cout << p << '\n' << std::flush;
+  });
   return 0;
 }
 
@@ -129,8 +130,15 @@ int render_sequence(const RenderArgs& args, const Scene& scene, const PreparedSc
   const int count = plan.frames.count();
   const Routes routes = route(scene, count);
   const bool progress_shown = !args.quiet && stderr_is_terminal();
-  auto announce = [&](const std::string& path) {
-    if (!args.quiet && !progress_shown) std::cout << path << '\n';
+  // Each path written is printed at once, and before a SIGTERM that came during its commit
+  // takes effect (OutputFiles::commit): a scheduler's log of a killed task lists every frame
+  // it wrote.
+  std::vector<std::string> written;
+  auto announce = [&](const std::vector<std::string>& paths) {
+    for (const std::string& path : paths) {
+      written.push_back(path);
+      if (!args.quiet && !progress_shown) std::cout << path << '\n' << std::flush;
+    }
   };
 
   // --resume: a frame is done when every file it goes to exists (written whole, so complete);
@@ -152,7 +160,6 @@ int render_sequence(const RenderArgs& args, const Scene& scene, const PreparedSc
     whole.push_back(std::make_unique<SequenceFile>(p, count, scene.animation.fps));
 
   std::vector<FrameStats> stats;
-  std::vector<std::string> written;
   Progress progress(count, progress_shown);
   // --warmup: the frames before the first, rendered unwritten for the state they hand on
   // (a frame that hands on nothing is not rendered: the frames after it do not depend on it).
@@ -188,10 +195,7 @@ int render_sequence(const RenderArgs& args, const Scene& scene, const PreparedSc
       const std::string path = expand_pattern(p, k);
       files.add(path, frame_file_bytes(r.frame, path));
     }
-    for (const std::string& path : files.commit()) {
-      written.push_back(path);
-      announce(path);
-    }
+    files.commit(announce);
     for (auto& w : whole) w->add(r.frame);
     const double export_ms = write_timer.ms();
     seq.writing_ms += export_ms;
@@ -209,10 +213,7 @@ int render_sequence(const RenderArgs& args, const Scene& scene, const PreparedSc
   OutputFiles last;
   for (auto& w : whole) last.add(w->finished_file());
   if (!args.stats_path.empty()) last.add(args.stats_path, stats_json(stats, &seq));
-  for (const std::string& path : last.commit()) {
-    written.push_back(path);
-    announce(path);
-  }
+  last.commit(announce);
   if (progress_shown && !written.empty()) {  // the bar stood in for the list: sum it up
     std::cout << written.front();
     if (written.size() > 1) std::cout << " … " << written.back() << " (" << written.size() << " files)";

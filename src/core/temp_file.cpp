@@ -221,15 +221,18 @@ class SignalsDeferred {
 
 }  // namespace
 
-std::vector<std::string> OutputFiles::commit() {
+std::vector<std::string> OutputFiles::commit(const std::function<void(const std::vector<std::string>&)>& committed) {
   std::vector<std::string> targets;
   {
     SignalsDeferred deferred;
-    CommitJournal journal(files_);
-    for (TempFile* f : files_) {
-      f->commit();
-      targets.push_back(f->target());
+    {
+      CommitJournal journal(files_);
+      for (TempFile* f : files_) {
+        f->commit();
+        targets.push_back(f->target());
+      }
     }
+    if (committed) committed(targets);
   }
   files_.clear();
   owned_.clear();

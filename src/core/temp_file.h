@@ -5,6 +5,7 @@
 // replaced by a half-written file, a failed run leaves no temporary behind (also when
 // interrupted by SIGINT or SIGTERM), and a temporary a killed run left is removed by the next
 // run that writes the same target.
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -53,8 +54,9 @@ class OutputFiles {
   /// Renames every file onto its target, in the order added; returns the targets. With more
   /// than one file, a journal beside the first target lists the renames first (see
   /// remove_stale_temporaries), so that a run killed among them is completed by the next.
-  /// SIGINT, SIGTERM and SIGHUP wait until the renames are done.
-  std::vector<std::string> commit();
+  /// SIGINT, SIGTERM and SIGHUP wait until the renames are done, and until `committed` (when
+  /// given) has been told the targets: a run stopped there still reports every file it wrote.
+  std::vector<std::string> commit(const std::function<void(const std::vector<std::string>&)>& committed = {});
 
  private:
   std::vector<std::unique_ptr<TempFile>> owned_;
