@@ -9,7 +9,7 @@ namespace inkline {
 
 class Progress {
  public:
-  /// total: frames to render; shown: whether to draw at all (a terminal, not --quiet).
+  /// total: frames to render (with a warm-up's); shown: whether to draw at all (a terminal, not --quiet).
   Progress(int total, bool shown);
   ~Progress();  // ends the line when it was drawn
   /// One more frame is done (rendered and written, or skipped by --resume).

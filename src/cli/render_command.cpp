@@ -160,15 +160,17 @@ int render_sequence(const RenderArgs& args, const Scene& scene, const PreparedSc
     whole.push_back(std::make_unique<SequenceFile>(p, count, scene.animation.fps));
 
   std::vector<FrameStats> stats;
-  Progress progress(count, progress_shown);
   // --warmup: the frames before the first, rendered unwritten for the state they hand on
   // (a frame that hands on nothing is not rendered: the frames after it do not depend on it).
+  // The progress line counts them with the frames.
+  const int warmup = carries_state(opt) ? plan.frames.first - plan.warmup_first : 0;
+  Progress progress(warmup + count, progress_shown);
   Timer warmup_timer;
-  if (carries_state(opt))
-    for (int k = plan.warmup_first; k < plan.frames.first; ++k) {
-      sequence.render(k, renderers);
-      ++seq.warmup_frames;
-    }
+  for (int k = plan.frames.first - warmup; k < plan.frames.first; ++k) {
+    sequence.render(k, renderers);
+    ++seq.warmup_frames;
+    progress.frame_done();
+  }
   seq.warmup_ms = warmup_timer.ms();
   Timer frames_timer;
   for (int k = plan.frames.first; k <= plan.frames.last; ++k) {

@@ -469,7 +469,8 @@ std::vector<Setting<Scene>> make_scene_settings() {
   {
     Setting<S> s = row<S>("", "", "--frames", kAnimation, SettingType::Frames, "",
                           "the frames rendered (default: the scene's animation, or one still); "
-                          "without <animation frames>, also the timeline of the shorthands below");
+                          "without <animation frames> (--timeline), also the timeline of the "
+                          "shorthands below");
     s.set = [](S& sc, const string& text, const Complain& c) {
       sc.render_frames = read_frames(text, c);
       sc.has_render_frames = true;
@@ -540,8 +541,9 @@ std::vector<Setting<Scene>> make_scene_settings() {
   t.push_back(number<S>({"animation", "phase-settle", "--phase-settle", kAnimation}, Range{0.0, 1.0}, "",
                         "coherent strokes: each frame, a carried phase moves this share of the way "
                         "toward the pattern started at its path's beginning, so that a run started "
-                        "later (--warmup) agrees with an uninterrupted one after about ln(8) / this "
-                        "frames; 0: the phases never forget where the run started",
+                        "later (--warmup) comes to agree with an uninterrupted one (0.2-0.3 within "
+                        "24-48 frames, docs/distributed.md); 0: the phases never forget where the "
+                        "run started",
                         [](auto& s) -> auto& { return s.frame.particles.settle; }));
   t.push_back(number<S>({"animation", "min-particle", "--min-particle", kAnimation}, px1000, "px",
                         "coherent periodic strokes: silhouette particles shorter than this are "
