@@ -5,6 +5,7 @@
 // PID) is removed by the next run to the same outputs.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <random>
@@ -90,8 +91,10 @@ TEST(kill, outputs_stay_whole_and_the_next_run_clears_the_temporaries) {
     std::snprintf(kill_after, sizeof kill_after, "%.3f", at);
     // --foreground: timeout kills inkline alone and waits for it; without it, timeout also
     // kills itself, and the next run may start while the killed one is still ending.
+    const auto started = std::chrono::steady_clock::now();
     test::run_shell("cd '" + dir + "' && timeout --foreground -s KILL " + kill_after + " '" INKLINE_BINARY "' " + render +
                     " >/dev/null 2>&1");
+    const double took_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     const std::vector<std::string> now = read_set(dir);
     // Whole, or cut short among the renames of the commit: then its journal is there, and the
     // next run completes it (tests/core/temp_file_test.cpp) before anything else.
@@ -105,7 +108,7 @@ TEST(kill, outputs_stay_whole_and_the_next_run_clears_the_temporaries) {
       ++left_temporaries;
     } else if (now == new_set) {  // it finished in time: put the old set back for the next kill
       ++finished;
-      late = at;
+      late = std::min(at, took_s);  // what a whole run takes now (the load may have changed)
       ASSERT_EQ(test::run_inkline(render + " --eye 3,-1,1", dir).code, 0);
     } else {  // killed before it wrote anything
       early = at;
