@@ -153,7 +153,7 @@ void warn_of_seams(const FrameOptions& opt) {
     std::cerr << "inkline: warning: dash phases carried with --phase-settle 0 never forget where a chunk "
                  "started, so every seam will show; --phase-settle 0.3 with --warmup 24 makes a seam like "
                  "any frame pair (docs/distributed.md, \"Seams\")\n";
-  if (opt.hatch.enabled && opt.particles.coherence)
+  if (carries_hatching(opt))
     std::cerr << "inkline: warning: hatch strokes carried from frame to frame keep about half of their "
                  "carried share at a seam whatever the warm-up; only a warm-up from the first frame makes "
                  "a chunk equal to an uninterrupted run (docs/distributed.md, \"Seams\")\n";

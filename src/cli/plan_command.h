@@ -15,9 +15,9 @@ struct Chunk {
   int warmup = 0;           // frames before `first` rendered unwritten (within the timeline)
 };
 
-/// frames first..last in `count` chunks as even as whole frames allow (the earlier ones one
-/// frame shorter when they cannot all be equal), each with up to `warmup` frames before it
-/// that lie within the timeline starting at timeline_first.
+/// frames first..last in `count` chunks in order, as even as whole frames allow (lengths
+/// differ by at most one), each with up to `warmup` frames before it that lie within the
+/// timeline starting at timeline_first.
 std::vector<Chunk> split_frames(int first, int last, int count, int warmup, int timeline_first);
 
 /// A word as a POSIX shell reads it back unchanged: as it is when it is only letters, digits

@@ -108,10 +108,9 @@ void place_on_paper(Frame& frame, const PageOptions& page) {
 // Whether periodic strokes carry their phase from frame to frame (in a sequence).
 bool carries_phase(const FrameOptions& opt) { return opt.particles.coherence && opt.style.any_periodic(); }
 
-// Whether hatch strokes are carried from frame to frame (in a sequence).
-bool carries_hatching(const FrameOptions& opt) { return opt.hatch.enabled && opt.particles.coherence; }
-
 }  // namespace
+
+bool carries_hatching(const FrameOptions& opt) { return opt.hatch.enabled && opt.particles.coherence; }
 
 bool uses_particles(const FrameOptions& opt, const FrameState& state) {
   return state.sequence && carries_phase(opt);

@@ -31,6 +31,10 @@ struct FrameResult {
 /// to the next frame.
 bool uses_particles(const FrameOptions& opt, const FrameState& state);
 
+/// Whether hatch strokes are carried from frame to frame in a sequence drawn with opt (the
+/// strokes list of pen-and-ink §4): hatching with coherence on.
+bool carries_hatching(const FrameOptions& opt);
+
 /// Whether a sequence's frames drawn with opt depend on the frames before them (the
 /// particles' phases, randomized detection's start): then they must be rendered in order.
 bool carries_state(const FrameOptions& opt);
