@@ -53,7 +53,7 @@ struct ParticleOptions {
   /// path's beginning. Not in the paper: it makes the carried phases forget where a run
   /// started, so that a chunk of an animation started later (--warmup, docs/distributed.md)
   /// comes to agree with an uninterrupted run: by the arithmetic alone after about
-  /// ln(8) / settle frames, measured 24–48 frames at 0.2–0.3. 0: the phases never forget
+  /// ln(8) / settle frames, measured 12–48 frames at 0.3 (48 at 0.2). 0: the phases never forget
   /// (the paper's).
   double settle = 0.0;  // [1 / frame], in [0, 1]
   /// §7.2 "parasite" strokes: particles shorter than this are not drawn. 0 draws all.

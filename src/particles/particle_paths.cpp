@@ -101,7 +101,9 @@ ParticlePaths particle_paths(const IdImage* img, const std::vector<Segment>& seg
   std::vector<Particle>& particles = cover.particles;
   const StrokePhaseOptions sp{opt.stretching, opt.elasticity};
   if (linked_paths) {
-    out.claimed = path_phase(*linked_paths, particles, period_of, sp, opt).claimed;
+    const PathPhaseStats phased = path_phase(*linked_paths, particles, period_of, sp, opt);
+    out.claimed = phased.claimed;
+    out.cut_paths = phased.cut_paths;
     out.ms.emplace_back("particles.path_phase", t.ms());
   } else {
     const LinkedParticles linked = link_particles(particles, g, previous, opt);

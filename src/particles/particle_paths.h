@@ -26,6 +26,7 @@ struct ParticlePaths {
   double short_length_px = 0.0;    // [output px]
   size_t fast_links = 0, weighted_links = 0;  // §6.4 (particle strokes)
   size_t claimed = 0;  // particles that gave their phase to a given path (path_phase)
+  size_t cut_paths = 0;  // given paths cut between runs of particles that disagree (path_phase)
   double phase_change_px = 0.0;    // mean |diff| between carried and final phases [output px]
   double period_mean_px = 0.0;     // length-weighted mean of the pattern's period on screen
   double period_spread_px = 0.0;   // its length-weighted standard deviation [output px]

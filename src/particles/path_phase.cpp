@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <optional>
 
 #include "core/math.h"
 #include "particles/phase.h"
@@ -82,6 +84,79 @@ std::vector<std::optional<double>> agreeing_phases(const std::vector<Knot>& knot
   return h;
 }
 
+/// Two runs of knots whose patterns differ by more than this share of the period are drawn
+/// apart (a dash displaced by less does not read as a jump: the crawl measure's P/8).
+constexpr double kRunAgreeShare = 0.125;  // [1]
+/// A new run starts only where at least this many knots after the first agree with it.
+constexpr size_t kRunSupport = 2;
+/// A piece of a path between two cuts is at least this long.
+constexpr double kMinPiecePx = 2.0;  // [output px]
+
+/// A stretch of consecutive knots whose phases agree on one pattern: first .. last (knots
+/// with no phase, or an outlier's, inside it included).
+struct Run {
+  size_t first = 0, last = 0;
+};
+
+// Non-stretching: the knots cut into runs that each agree on one pattern (within
+// kRunAgreeShare · P), where the former paths they came from disagree: the dashes then stay
+// where each was drawn, and the pattern breaks once, between the runs, instead of jumping
+// along the whole minority run. h: each knot's phase in its run (none: an outlier, or no
+// phase). One run, or none, when they all agree.
+std::vector<Run> phase_runs(const std::vector<Knot>& knots, const std::vector<Particle>& particles, double P,
+                            std::vector<std::optional<double>>& h) {
+  const double agree = kRunAgreeShare * P;
+  std::vector<std::vector<double>> at0(knots.size());  // each option, as the phase at s = 0
+  for (size_t k = 0; k < knots.size(); ++k) {
+    const Particle& p = particles[knots[k].particle];
+    if (!p.has_phase) continue;
+    const std::vector<double> mine = p.carried.empty() ? std::vector<double>{p.phase} : p.carried;
+    for (double c : mine) at0[k].push_back(phase::norm(knots[k].sign * c - knots[k].s, P));
+  }
+  auto near = [&](size_t k, double want) -> std::optional<double> {  // k's option nearest want
+    std::optional<double> best;
+    double off = agree;
+    for (double c : at0[k])
+      if (const double o = std::abs(phase::diff(want, c, P)); o <= off) best = c, off = o;
+    return best;
+  };
+  h.assign(knots.size(), std::nullopt);
+  std::vector<Run> runs;
+  double sx = 0.0, sy = 0.0;  // the current run's options as unit vectors on the period's circle
+  auto mean = [&] { return phase::norm(std::atan2(sy, sx) * P / (2.0 * kPi), P); };
+  auto add = [&](size_t k, double c) {
+    h[k] = phase::norm(c + knots[k].s, P);
+    sx += std::cos(2.0 * kPi * c / P), sy += std::sin(2.0 * kPi * c / P);
+    runs.back().last = k;
+  };
+  for (size_t k = 0; k < knots.size(); ++k) {
+    if (at0[k].empty()) continue;
+    if (!runs.empty())
+      if (const auto c = near(k, mean())) {
+        add(k, *c);
+        continue;
+      }
+    // A run starts here when kRunSupport of the next 2 kRunSupport knots with a phase agree
+    // with one of this knot's (the first run: whichever the most agree with).
+    std::optional<double> start;
+    size_t best = 0;
+    for (double c : at0[k]) {
+      size_t support = 0;
+      for (size_t j = k + 1, seen = 0; j < knots.size() && seen < 2 * kRunSupport; ++j) {
+        if (at0[j].empty()) continue;
+        ++seen;
+        support += near(j, c).has_value();
+      }
+      if (!start || support > best) start = c, best = support;
+    }
+    if (!runs.empty() && best < kRunSupport) continue;  // an outlier: no phase
+    runs.push_back({k, k});
+    sx = sy = 0.0;
+    add(k, *start);
+  }
+  return runs;
+}
+
 }  // namespace
 
 PathPhaseStats path_phase(std::vector<Path>& paths, std::vector<Particle>& particles,
@@ -97,10 +172,15 @@ PathPhaseStats path_phase(std::vector<Path>& paths, std::vector<Particle>& parti
   for (size_t i = 0; i < particles.size(); ++i) from[i] = particles[i].a, to[i] = particles[i].b;
   const SegmentGrid grid(from, to, kCellPx);
 
+  std::vector<Path> split;  // the paths, those cut between runs in their pieces
+  split.reserve(paths.size());
   for (size_t pi = 0; pi < paths.size(); ++pi) {
     Path& path = paths[pi];
     const double P = period_of(path.mesh, path.kind);
-    if (!(P > 0.0) || path.points.size() < 2) continue;
+    if (!(P > 0.0) || path.points.size() < 2) {
+      split.push_back(std::move(path));
+      continue;
+    }
     std::vector<glm::dvec2> q = path.points;
     if (path.closed) q.push_back(q[0]);
     std::vector<double> S(q.size(), 0.0);
@@ -130,37 +210,64 @@ PathPhaseStats path_phase(std::vector<Path>& paths, std::vector<Particle>& parti
     }
     std::stable_sort(knots.begin(), knots.end(), [](const Knot& a, const Knot& b) { return a.s < b.s; });
 
-    // The knots' phases chosen to agree, gathered in bins a quarter period long (§6.5 then
-    // sees knots far enough apart for pdist to tell the pattern's stretch from their noise),
-    // §6.5 on the bins, then the phase at each vertex: linear between bins.
-    const std::vector<std::optional<double>> h = agreeing_phases(knots, particles, P, sp.stretching);
-    std::vector<double> d;
-    std::vector<std::optional<double>> hb;
-    const double bin = P * kBinShare;
-    for (size_t k = 0; k < knots.size();) {
-      size_t e = k;
-      double s_sum = 0.0;
-      size_t defined = 0;
-      for (; e < knots.size() && knots[e].s < knots[k].s + bin; ++e)
-        if (h[e]) s_sum += knots[e].s, ++defined;
-      if (defined == 0) {
-        d.push_back(knots[k].s);
-        hb.emplace_back();
-      } else {
-        const double s_mid = s_sum / double(defined);
-        std::vector<phase::Weighted> at;
-        for (size_t i = k; i < e; ++i)
-          if (h[i]) at.push_back({phase::norm(*h[i] + (s_mid - knots[i].s), P), 1.0});
-        d.push_back(s_mid);
-        hb.emplace_back(phase::avg(at, P));
+    // Non-stretching, an open path over runs of knots that disagree is cut between them.
+    std::vector<std::optional<double>> h;
+    std::vector<double> cuts;  // arc lengths, increasing, inside the path
+    if (!sp.stretching && !path.closed) {
+      const std::vector<Run> runs = phase_runs(knots, particles, P, h);
+      for (size_t r = 0; r + 1 < runs.size(); ++r) {
+        const double c = 0.5 * (knots[runs[r].last].s + knots[runs[r + 1].first].s);
+        if (c - (cuts.empty() ? 0.0 : cuts.back()) < kMinPiecePx || S.back() - c < kMinPiecePx) continue;
+        cuts.push_back(c);
       }
-      k = e;
+      if (cuts.size() + 1 < runs.size()) cuts.clear();  // a piece would be too short: one pattern, as before
     }
-    std::vector<double> kp = knot_phases(d, hb, P, sp);
-    // The carried phase settles toward the pattern started at the path's beginning (phase =
-    // arc length, what a path without a frame before takes), a share of the way a frame.
-    for (size_t j = 0; j < kp.size(); ++j) kp[j] += opt.settle * phase::diff(kp[j], d[j], P);
-    auto phase_at = [&](double s) {  // the path's unwrapped phase at arc length s
+    if (cuts.empty()) h = agreeing_phases(knots, particles, P, sp.stretching);
+
+    // Each piece's phase: its knots' phases gathered in bins (§6.5 then sees knots far enough
+    // apart for pdist to tell the pattern's stretch from their noise), §6.5 on the bins, then
+    // the phase at each vertex: linear between bins.
+    struct Piece {
+      std::vector<double> d, kp;
+    };
+    std::vector<Piece> pieces(cuts.size() + 1);
+    auto piece_of = [&](double s) { return size_t(std::upper_bound(cuts.begin(), cuts.end(), s) - cuts.begin()); };
+    const double bin = P * kBinShare;
+    for (size_t k0 = 0; k0 < knots.size();) {
+      const size_t piece = piece_of(knots[k0].s);
+      const double end = piece < cuts.size() ? cuts[piece] : std::numeric_limits<double>::infinity();
+      std::vector<double> d;
+      std::vector<std::optional<double>> hb;
+      size_t k = k0;
+      for (; k < knots.size() && knots[k].s < end;) {
+        size_t e = k;
+        double s_sum = 0.0;
+        size_t defined = 0;
+        for (; e < knots.size() && knots[e].s < knots[k].s + bin && knots[e].s < end; ++e)
+          if (h[e]) s_sum += knots[e].s, ++defined;
+        if (defined == 0) {
+          d.push_back(knots[k].s);
+          hb.emplace_back();
+        } else {
+          const double s_mid = s_sum / double(defined);
+          std::vector<phase::Weighted> at;
+          for (size_t i = k; i < e; ++i)
+            if (h[i]) at.push_back({phase::norm(*h[i] + (s_mid - knots[i].s), P), 1.0});
+          d.push_back(s_mid);
+          hb.emplace_back(phase::avg(at, P));
+        }
+        k = e;
+      }
+      std::vector<double> kp = knot_phases(d, hb, P, sp);
+      // The carried phase settles toward the pattern started at the path's beginning (phase =
+      // arc length, what a path without a frame before takes), a share of the way a frame.
+      for (size_t j = 0; j < kp.size(); ++j) kp[j] += opt.settle * phase::diff(kp[j], d[j], P);
+      pieces[piece] = {std::move(d), std::move(kp)};
+      k0 = k;
+    }
+    auto phase_in = [&](size_t piece, double s) {  // the unwrapped phase at arc length s
+      const std::vector<double>& d = pieces[piece].d;
+      const std::vector<double>& kp = pieces[piece].kp;
       if (kp.empty()) return s;
       if (s <= d.front()) return kp.front() - (d.front() - s);
       if (s >= d.back()) return kp.back() + (s - d.back());
@@ -168,8 +275,7 @@ PathPhaseStats path_phase(std::vector<Path>& paths, std::vector<Particle>& parti
       const double span = d[j + 1] - d[j];
       return kp[j] + (kp[j + 1] - kp[j]) * (span > 0.0 ? (s - d[j]) / span : 0.0);
     };
-    path.phase.resize(q.size());
-    for (size_t v = 0; v < q.size(); ++v) path.phase[v] = phase_at(S[v]);
+    auto phase_at = [&](double s) { return phase_in(piece_of(s), s); };
     // The particles take their phase back, where the path draws it.
     for (const Knot& k : knots) {
       if (claimed[k.particle]) continue;
@@ -178,7 +284,40 @@ PathPhaseStats path_phase(std::vector<Path>& paths, std::vector<Particle>& parti
       particles[k.particle].has_phase = true;
       particles[k.particle].phase = phase::norm(k.sign * phase_at(k.s), P);
     }
+    if (cuts.empty()) {
+      path.phase.resize(q.size());
+      for (size_t v = 0; v < q.size(); ++v) path.phase[v] = phase_at(S[v]);
+      split.push_back(std::move(path));
+      continue;
+    }
+    // The pieces, each with its own pattern: the same line, drawn in parts.
+    ++out.cut_paths;
+    for (size_t c = 0; c <= cuts.size(); ++c) {
+      const double from = c == 0 ? 0.0 : cuts[c - 1], to = c < cuts.size() ? cuts[c] : S.back();
+      Path piece;
+      piece.kind = path.kind;
+      piece.mesh = path.mesh;
+      auto add = [&](double s) {  // the path's point at arc length s
+        const size_t i = std::clamp<size_t>(size_t(std::upper_bound(S.begin(), S.end(), s) - S.begin()), 1, q.size() - 1);
+        const double len = S[i] - S[i - 1];
+        const double f = len > 0.0 ? std::clamp((s - S[i - 1]) / len, 0.0, 1.0) : 0.0;
+        piece.points.push_back(q[i - 1] + (q[i] - q[i - 1]) * f);
+        if (path.depth.size() == q.size()) piece.depth.push_back(path.depth[i - 1] + (path.depth[i] - path.depth[i - 1]) * f);
+        piece.phase.push_back(phase_in(c, s));
+      };
+      add(from);
+      for (size_t v = 0; v < q.size(); ++v)
+        if (S[v] > from && S[v] < to) {
+          piece.points.push_back(q[v]);
+          if (path.depth.size() == q.size()) piece.depth.push_back(path.depth[v]);
+          piece.phase.push_back(phase_in(c, S[v]));
+        }
+      add(to);
+      split.push_back(std::move(piece));
+    }
+    out.pieces += cuts.size() + 1;
   }
+  paths = std::move(split);
   return out;
 }
 

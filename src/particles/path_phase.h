@@ -13,7 +13,9 @@
 namespace inkline {
 
 struct PathPhaseStats {
-  size_t claimed = 0;  // particles that gave their phase to a path and took its phase back
+  size_t claimed = 0;    // particles that gave their phase to a path and took its phase back
+  size_t cut_paths = 0;  // paths cut between runs of particles that disagree
+  size_t pieces = 0;     // the pieces they were cut into
 };
 
 /// For each periodic path (period_of its mesh and kind > 0), the particles it passes over:
@@ -24,6 +26,10 @@ struct PathPhaseStats {
 /// odd about it). §6.5 (knot_phases) on the knots gives the path's phase, linear in arc
 /// length between knots and advancing by arc length beyond them; the particles take their
 /// phase back from it (each from the first path that met it). Sets Path::phase.
+/// Non-stretching, an open path whose knots fall in runs that disagree by more than P/8 (the
+/// former paths they were drawn on had other patterns) is cut between the runs into pieces,
+/// in its place and in order, each with its own pattern: its dashes stay where each was
+/// drawn (docs/accuracy.md, "Coherence").
 PathPhaseStats path_phase(std::vector<Path>& paths, std::vector<Particle>& particles,
                           const PeriodOf& period_of, const StrokePhaseOptions& sp,
                           const ParticleOptions& opt = {});

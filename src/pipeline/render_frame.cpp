@@ -57,6 +57,7 @@ void add_particle_counts(FrameStats& st, const ParticlePaths& pp) {
   st.add_count("particles.short_dropped", double(pp.short_dropped));
   st.add_count("particles.short_length_px", pp.short_length_px);
   st.add_count("particles.claimed", double(pp.claimed));
+  st.add_count("particles.cut_paths", double(pp.cut_paths));
   st.add_count("particles.links_fast", double(pp.fast_links));
   st.add_count("particles.links_weighted", double(pp.weighted_links));
 }

@@ -541,8 +541,8 @@ std::vector<Setting<Scene>> make_scene_settings() {
   t.push_back(number<S>({"animation", "phase-settle", "--phase-settle", kAnimation}, Range{0.0, 1.0}, "",
                         "coherent strokes: each frame, a carried phase moves this share of the way "
                         "toward the pattern started at its path's beginning, so that a run started "
-                        "later (--warmup) comes to agree with an uninterrupted one (0.2-0.3 within "
-                        "24-48 frames, docs/distributed.md); 0: the phases never forget where the "
+                        "later (--warmup) comes to agree with an uninterrupted one (0.3 within "
+                        "12-48 frames, docs/distributed.md); 0: the phases never forget where the "
                         "run started",
                         [](auto& s) -> auto& { return s.frame.particles.settle; }));
   t.push_back(number<S>({"animation", "min-particle", "--min-particle", kAnimation}, px1000, "px",

@@ -49,6 +49,34 @@ TEST(dash_crawl, jumped_share_counts_centres_with_no_neighbour_before) {
   EXPECT_DOUBLE_EQ(test::jumped_share(before, {{8, 0}, {24, 0}}, 2.0), 1.0);  // moved half a period
 }
 
+TEST(dash_crawl, jump_causes_tell_why_each_dash_jumped) {
+  const std::string dir = test::fresh_dir("dash-crawl-causes");
+  auto svg = [&](const std::string& name, const std::vector<std::string>& paths) {
+    std::ofstream f(dir + "/" + name);
+    f << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"100\" height=\"100\">\n";
+    for (const std::string& p : paths) f << p << "\n";
+    f << "</svg>\n";
+    return dir + "/" + name;
+  };
+  auto path = [](double offset, const std::string& d) {
+    return "<path style=\"fill:none;stroke:black;stroke-dasharray:8,8;stroke-dashoffset:" + std::to_string(offset) +
+           "\" d=\"" + d + "\"/>";
+  };
+  // Frame k: centres at x = 0, 16, 32 on y = 0 and at 0, 16 on y = 20 (32 lies past its end).
+  const std::string a = svg("a.svg", {path(4, "M 0 0 L 40 0"), path(4, "M 0 20 L 30 20")});
+  // Frame k+1: the first pattern moved 6 px along (centres 6, 22 inside, 38 at the end), the
+  // second line longer (its centre at 32 now on it), and a line of its own.
+  const std::string b = svg("b.svg", {path(-2, "M 0 0 L 40 0"), path(4, "M 0 20 L 34 20"), path(4, "M 0 60 L 20 60")});
+  const test::JumpCauses c = test::jump_causes(a, b, 2.0);
+  EXPECT_EQ(c.dashes, 8u);
+  EXPECT_EQ(c.jumped, 6u);
+  EXPECT_EQ(c.pattern_inside, 2u);
+  EXPECT_EQ(c.pattern_at_end, 1u);
+  EXPECT_EQ(c.end_crossed, 1u);
+  EXPECT_EQ(c.line_moved, 2u);
+  EXPECT_DOUBLE_EQ(test::jumped_share(test::dash_centres(a), test::dash_centres(b), 2.0), 6.0 / 8.0);
+}
+
 TEST(coherence, dashes_hold_still_where_the_outline_does) {
   const std::string dir = test::fresh_dir("coherence-sphere");
   const std::string mesh = test::write_sphere_off(dir);
@@ -76,12 +104,12 @@ TEST(coherence, the_triceratops_turntable_crawls_far_less_than_without) {
     ASSERT_EQ(r.code, 0) << r.output;
   }
   const double on = mean(jumped(dir, "on-", 20)), off = mean(jumped(dir, "off-", 20));
-  // Measured (docs/accuracy.md, "Coherence"): 0.115 on, 0.78 off.
-  EXPECT_LE(on, 0.13);
+  // Measured (docs/accuracy.md, "Coherence"): 0.111 on, 0.78 off.
+  EXPECT_LE(on, 0.12);
   EXPECT_LE(on, 0.25 * off);
   // The stats say where the phases came from.
   const std::string stats = test::slurp(dir + "/on.json");
-  for (const char* key : {"\"particles\"", "\"phase_from_previous\"", "\"phase_change_px\"", "\"spread\""})
+  for (const char* key : {"\"particles\"", "\"phase_from_previous\"", "\"phase_change_px\"", "\"spread\"", "\"cut_paths\""})
     EXPECT_NE(stats.find(key), std::string::npos) << key;
 }
 

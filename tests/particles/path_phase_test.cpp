@@ -103,3 +103,49 @@ TEST(path_phase, a_closed_path_has_a_phase_at_its_return) {
   ASSERT_EQ(paths[0].phase.size(), 5u);
   EXPECT_DOUBLE_EQ(paths[0].phase[4] - paths[0].phase[0], 160.0);
 }
+
+TEST(path_phase, a_path_over_two_patterns_is_cut_between_them) {
+  // The first 60 px were drawn the frame before with phase 7 + x, the rest with 7 + x + 6
+  // (6 px apart: more than P/8): the path is drawn in two pieces, each keeping its pattern.
+  std::vector<Path> paths = {straight_path(100.0)};
+  std::vector<Particle> ps = particles_along(100.0, false);
+  for (Particle& p : ps)
+    if (p.a.x >= 60.0) p.phase = phase::norm(p.phase + 6.0, 16.0);
+  const PathPhaseStats st = path_phase(paths, ps, kPeriod16, {});
+  EXPECT_EQ(st.cut_paths, 1u);
+  EXPECT_EQ(st.pieces, 2u);
+  ASSERT_EQ(paths.size(), 2u);
+  // The cut lies between the runs' last and first particles (beginnings at 50 and 60).
+  EXPECT_NEAR(paths[0].points.front().x, 0.0, 1e-9);
+  EXPECT_NEAR(paths[0].points.back().x, 55.0, 1e-9);
+  EXPECT_NEAR(paths[1].points.front().x, 55.0, 1e-9);
+  EXPECT_NEAR(paths[1].points.back().x, 100.0, 1e-9);
+  for (const Path& piece : paths) {
+    ASSERT_EQ(piece.phase.size(), piece.points.size());
+    ASSERT_EQ(piece.depth.size(), piece.points.size());
+    EXPECT_EQ(piece.kind, EdgeKind::Silhouette);
+    const double shift = &piece == &paths[0] ? 0.0 : 6.0;
+    for (size_t v = 0; v < piece.points.size(); ++v)
+      EXPECT_NEAR(std::abs(phase::diff(phase::norm(piece.phase[v], 16.0),
+                                       phase::norm(7.0 + piece.points[v].x + shift, 16.0), 16.0)),
+                  0.0, 1e-9);
+  }
+}
+
+TEST(path_phase, a_lone_disagreeing_particle_or_a_near_one_does_not_cut) {
+  for (double shift : {1.5, 6.0}) {  // 1.5 px: within P/8, the same pattern
+    SCOPED_TRACE(shift);
+    std::vector<Path> paths = {straight_path(100.0)};
+    std::vector<Particle> ps = particles_along(100.0, false);
+    if (shift > 2.0) {
+      ps[5].phase = phase::norm(ps[5].phase + shift, 16.0);  // one particle alone
+    } else {
+      for (Particle& p : ps)
+        if (p.a.x >= 60.0) p.phase = phase::norm(p.phase + shift, 16.0);
+    }
+    const PathPhaseStats st = path_phase(paths, ps, kPeriod16, {});
+    EXPECT_EQ(st.cut_paths, 0u);
+    ASSERT_EQ(paths.size(), 1u);
+    EXPECT_EQ(paths[0].phase.size(), paths[0].points.size());
+  }
+}

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 
 #include "support/svg_paths.h"
@@ -65,6 +66,108 @@ std::vector<glm::dvec2> dash_centres(const std::string& svg_file) {
 std::vector<double> dash_lengths(const std::string& svg_file) {
   std::vector<double> out;
   each_dash(svg_file, [&](glm::dvec2, double len) { out.push_back(len); });
+  return out;
+}
+
+namespace {
+
+// A path of a dashed SVG as the measure sees it: its polyline, arc lengths and pattern.
+struct DashedLine {
+  std::vector<glm::dvec2> points;
+  std::vector<double> s;
+  std::vector<double> dash;  // empty: the path is one dash
+  double offset = 0.0;
+};
+
+std::vector<DashedLine> dashed_lines(const std::string& file) {
+  std::vector<DashedLine> out;
+  for (const SvgPath& path : svg_paths(file)) {
+    if (path.hatching) continue;
+    const std::vector<double> dash = svg_numbers(style_value(path.style, "stroke-dasharray"));
+    const std::vector<double> offset = svg_numbers(style_value(path.style, "stroke-dashoffset"));
+    for (const auto& line : path.subpaths) {
+      if (line.size() < 2) continue;
+      DashedLine d;
+      d.points = line;
+      d.s = {0.0};
+      for (size_t i = 1; i < line.size(); ++i) d.s.push_back(d.s.back() + glm::length(line[i] - line[i - 1]));
+      d.dash = dash;
+      d.offset = offset.empty() ? 0.0 : offset[0];
+      out.push_back(std::move(d));
+    }
+  }
+  return out;
+}
+
+// The distance along the pattern from pattern position x to the nearest dash centre [px].
+double to_dash_centre(const std::vector<double>& dash, double x) {
+  double period = 0.0;
+  for (double v : dash) period += v;
+  if (!(period > 0.0)) return 0.0;
+  x -= std::floor(x / period) * period;
+  double best = period, at = 0.0;
+  for (size_t j = 0; j < dash.size(); at += dash[j], ++j) {
+    if (j % 2 == 1) continue;
+    const double c = at + dash[j] * 0.5;
+    for (double k : {-1.0, 0.0, 1.0}) best = std::min(best, std::abs(x - (c + k * period)));
+  }
+  return best;
+}
+
+}  // namespace
+
+constexpr double kEndPx = 0.5;  // a nearest point this near a path's end is at the end
+
+JumpCauses jump_causes(const std::string& before_svg, const std::string& next_svg, double radius_px) {
+  JumpCauses out;
+  const std::vector<glm::dvec2> before = dash_centres(before_svg);
+  const std::vector<DashedLine> lines = dashed_lines(before_svg);
+  for (const DashedLine& d : dashed_lines(next_svg)) {
+    std::vector<std::pair<glm::dvec2, double>> centres;  // position, arc length along d
+    double period = 0.0;
+    for (double v : d.dash) period += v;
+    const double length = d.s.back();
+    if (!(period > 0.0)) {
+      centres.push_back({point_at(d.points, d.s, length * 0.5), length * 0.5});
+    } else {
+      for (double base = std::floor(d.offset / period) * period - period; base - d.offset <= length; base += period) {
+        double at = base;
+        for (size_t j = 0; j < d.dash.size(); at += d.dash[j], ++j) {
+          if (j % 2 == 1) continue;
+          const double c = at + d.dash[j] * 0.5 - d.offset;
+          if (c >= 0.0 && c <= length) centres.push_back({point_at(d.points, d.s, c), c});
+        }
+      }
+    }
+    for (const auto& [p, c] : centres) {
+      ++out.dashes;
+      if (jumped_share(before, {p}, radius_px) == 0.0) continue;
+      ++out.jumped;
+      // The nearest point of frame k's lines, and where it lies in its pattern.
+      double best = std::numeric_limits<double>::infinity(), best_s = 0.0;
+      const DashedLine* near = nullptr;
+      for (const DashedLine& a : lines)
+        for (size_t i = 1; i < a.points.size(); ++i) {
+          const glm::dvec2 u = a.points[i] - a.points[i - 1];
+          const double l2 = glm::dot(u, u);
+          const double t = l2 > 0.0 ? std::clamp(glm::dot(p - a.points[i - 1], u) / l2, 0.0, 1.0) : 0.0;
+          const double dist = glm::length(p - (a.points[i - 1] + t * u));
+          if (dist < best) best = dist, best_s = a.s[i - 1] + t * (a.s[i] - a.s[i - 1]), near = &a;
+        }
+      if (!near || best > radius_px) {
+        ++out.line_moved;
+      } else if (!near->dash.empty() && to_dash_centre(near->dash, best_s + near->offset) <= radius_px) {
+        // In phase here: the centre was off the path's end, or the line's own move added to
+        // the centre's along it took it past radius_px.
+        const bool at_end = best_s < kEndPx || best_s > near->s.back() - kEndPx;
+        ++(at_end ? out.end_crossed : out.line_moved);
+      } else if (std::min(c, length - c) < (period > 0.0 ? period : 16.0) / 4.0) {
+        ++out.pattern_at_end;
+      } else {
+        ++out.pattern_inside;
+      }
+    }
+  }
   return out;
 }
 

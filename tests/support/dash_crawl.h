@@ -26,4 +26,20 @@ std::vector<double> dash_lengths(const std::string& svg_file);
 double jumped_share(const std::vector<glm::dvec2>& before, const std::vector<glm::dvec2>& next,
                     double radius_px);
 
+/// Why the jumped dashes of frame k+1 jumped, read from the two files: for each centre of
+/// `next_svg` farther than radius_px from every centre of `before_svg`, what frame k drew
+/// nearest it (every jumped dash is counted once, in the first class that holds).
+struct JumpCauses {
+  size_t dashes = 0;          // dash centres of next_svg
+  size_t jumped = 0;
+  size_t line_moved = 0;      // no line of frame k within radius_px (it moved, or is new), or one
+                              // in phase whose move across added to the dash's along it is more
+  size_t end_crossed = 0;     // the nearest line of frame k, nearest at its path's end, held a dash
+                              // centre here in its pattern, beyond that end: the end moved past it
+  size_t pattern_at_end = 0;  // its pattern put no dash here, and this dash lies within P/4 of
+                              // its own path's end
+  size_t pattern_inside = 0;  // its pattern put no dash here, elsewhere on the path
+};
+JumpCauses jump_causes(const std::string& before_svg, const std::string& next_svg, double radius_px);
+
 }  // namespace inkline::test
