@@ -89,10 +89,11 @@ struct CpuIdRasterizer::Impl {
   // Scratch, kept between frames.
   std::vector<cpu_raster::Vertex> vertices;
   std::vector<std::vector<cpu_raster::Triangle>> triangles;  // set up per chunk of faces, in order
+  std::vector<cpu_raster::Triangle> fan;                     // one face's (one band)
   std::vector<std::vector<cpu_raster::Line>> lines;          // (one list)
   Bins<cpu_raster::Triangle> triangle_bins;
   Bins<cpu_raster::Line> line_bins;
-  std::vector<std::vector<float>> depth;  // one band's depth buffer per thread
+  std::vector<std::vector<float>> depth;  // one band's depth buffer per thread (one band: the image's)
 };
 
 CpuIdRasterizer::CpuIdRasterizer(const MeshGeometry& g, int threads) : impl_(std::make_unique<Impl>()) {
@@ -128,13 +129,17 @@ IdImage CpuIdRasterizer::render(const Camera& cam, const std::vector<FeatureEdge
   check_id_count(m.faces.size(), features.size());
   const int W = img.width, H = img.height;
 
+  // One thread draws a small image whole (one band), each face as it is set up; otherwise
+  // the image is drawn in bands of rows, each thread a band at a time.
+  const bool large = double(W) * double(H) > double(kThreadedMinPixels);
+  const int threads_wanted = m.threads_given ? m.threads : large ? thread_count() : 1;
+  const bool one_band = threads_wanted <= 1 && double(W) * double(H) <= double(kOneBandMaxPixels);
   const int band_rows = std::clamp(kBandPixels / W, 1, H);
   const int n_bands = (H + band_rows - 1) / band_rows;
-  const bool large = double(W) * double(H) > double(kThreadedMinPixels);
-  const int n_threads = std::clamp(m.threads_given ? m.threads : large ? thread_count() : 1, 1, n_bands);
+  const int n_threads = std::clamp(threads_wanted, 1, n_bands);
 
   // Setup: every vertex to clip space (and window, when inside) once, then the faces clipped
-  // and set up, each thread a run of faces into its own list.
+  // and set up, each thread a run of faces into its own list (one band: as they are drawn).
   const glm::dmat4 mvp = cam.view_projection() * glm::translate(glm::dmat4(1.0), m.origin);
   m.vertices.resize(m.positions.size());
   run_chunks(n_threads, (m.positions.size() + kSetupChunk - 1) / kSetupChunk, [&](size_t c) {
@@ -142,28 +147,54 @@ IdImage CpuIdRasterizer::render(const Camera& cam, const std::vector<FeatureEdge
     for (size_t v = v0; v < v1; ++v)
       m.vertices[v] = cpu_raster::make_vertex(mvp * glm::dvec4(m.positions[v], 1.0), W, H);
   });
+  auto setup_face = [&](size_t f, std::vector<cpu_raster::Triangle>& out) {
+    const glm::uvec3& c = m.faces[f];
+    cpu_raster::setup_triangle(m.vertices[c[0]], m.vertices[c[1]], m.vertices[c[2]], uint32_t(f + 1), W, H,
+                               tol::kFaceOffsetFactor, tol::kFaceOffsetUnits, out);
+  };
+  auto setup_lines = [&] {
+    m.lines.resize(1);
+    m.lines[0].clear();
+    for (size_t k = 0; k < features.size(); ++k) {
+      if (features[k].edge >= m.edge_vertices.size())
+        throw InternalError("inkline: a feature edge is not an edge of the ID rasterizer's geometry");
+      const glm::uvec2 e = m.edge_vertices[features[k].edge];
+      cpu_raster::setup_line(m.vertices[e.x].clip, m.vertices[e.y].clip, img.n_faces + 1u + uint32_t(k), W, H,
+                             m.lines[0]);
+    }
+  };
+  const uint32_t first_feature = img.n_faces + 1, n_features = uint32_t(features.size());
+
+  if (one_band) {  // each face set up and drawn at once: no list of set-up triangles kept
+    const size_t n = size_t(W) * size_t(H);
+    img.ids.assign(n, IdImage::kBackground);
+    m.depth.resize(std::max<size_t>(m.depth.size(), 1));
+    m.depth[0].assign(n, 1.0f);
+    float* depth = m.depth[0].data();
+    const cpu_raster::Band band{W, 0, H, img.ids.data(), depth};
+    for (size_t f = 0; f < m.faces.size(); ++f) {
+      m.fan.clear();
+      setup_face(f, m.fan);
+      for (const cpu_raster::Triangle& tri : m.fan) cpu_raster::draw_triangle(tri, band);
+    }
+    setup_lines();
+    for (const cpu_raster::Line& line : m.lines[0]) cpu_raster::draw_line(line, band);
+    img.feature_shown.assign(features.size(), 0);
+    if (!m.lines[0].empty())
+      for (uint32_t id : img.ids)
+        if (id - first_feature < n_features) img.feature_shown[id - first_feature] = 1;  // (faces, 0 wrap)
+    return img;
+  }
+
   const size_t face_chunks = (m.faces.size() + kSetupChunk - 1) / kSetupChunk;
   m.triangles.resize(face_chunks);
   run_chunks(n_threads, face_chunks, [&](size_t c) {
     std::vector<cpu_raster::Triangle>& out = m.triangles[c];
     out.clear();
     const size_t f0 = c * kSetupChunk, f1 = std::min(m.faces.size(), f0 + kSetupChunk);
-    for (size_t f = f0; f < f1; ++f) {
-      const glm::uvec3& c = m.faces[f];
-      cpu_raster::setup_triangle(m.vertices[c[0]], m.vertices[c[1]], m.vertices[c[2]], uint32_t(f + 1), W, H,
-                                 tol::kFaceOffsetFactor, tol::kFaceOffsetUnits, out);
-    }
+    for (size_t f = f0; f < f1; ++f) setup_face(f, out);
   });
-  m.lines.resize(1);
-  m.lines[0].clear();
-  for (size_t k = 0; k < features.size(); ++k) {
-    if (features[k].edge >= m.edge_vertices.size())
-      throw InternalError("inkline: a feature edge is not an edge of the ID rasterizer's geometry");
-    const glm::uvec2 e = m.edge_vertices[features[k].edge];
-    cpu_raster::setup_line(m.vertices[e.x].clip, m.vertices[e.y].clip, img.n_faces + 1u + uint32_t(k), W, H,
-                           m.lines[0]);
-  }
-
+  setup_lines();
   bin(m.triangles, band_rows, n_bands, m.triangle_bins);
   bin(m.lines, band_rows, n_bands, m.line_bins);
   img.ids.assign(size_t(W) * size_t(H), IdImage::kBackground);
@@ -176,7 +207,6 @@ IdImage CpuIdRasterizer::render(const Camera& cam, const std::vector<FeatureEdge
   run_on_threads(n_threads, [&](int thread) {  // whole bands, each alone: any order gives the same image
     float* depth = m.depth[size_t(thread)].data();
     uint8_t* mark = shown[size_t(thread)].data();
-    const uint32_t first_feature = img.n_faces + 1, n_features = uint32_t(features.size());
     for (int b; (b = next_band.fetch_add(1)) < n_bands;) {
       cpu_raster::Band band;
       band.width = W;

@@ -20,6 +20,13 @@ class CpuIdRasterizer final : public IdRasterizer {
   /// Pixels of one band (rows × width, at least one row): its float depth buffer and IDs,
   /// 512 KiB, stay in the core's cache while the band's triangles are drawn.
   static constexpr int kBandPixels = 1 << 16;
+  /// One thread draws an image of up to this many pixels whole (one band), each face as
+  /// soon as it is set up: no bins, and no list of set-up triangles (144 bytes each) written
+  /// and read back, which for a mesh whose triangles cover a pixel or two cost more than the
+  /// cache saved (docs/performance.md, "Sequence frames"). Two threads sharing such an image
+  /// by faces, each into an image of its own merged after, measured slower (armadillo at
+  /// 512²: 7.1 ms against 5.5 on one): the drawing is bound by memory, not by the core.
+  static constexpr long kOneBandMaxPixels = 1L << 20;  // [ID px], 1024²
   /// Threads used when none are asked for: the process's (--threads, core/parallel.h), and
   /// only for images of more than kThreadedMinPixels: below, waking a second thread on the
   /// shared 2-core machines cost more than it saved (docs/performance.md: at 512² and 2048²

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 
 #include "core/tolerances.h"
@@ -13,6 +14,12 @@ constexpr int kPlanes = 6;
 constexpr int64_t kOne = int64_t(1) << tol::kIdSubpixelBits;  // one px [subpixel units]
 constexpr int64_t kHalf = kOne / 2;
 constexpr int kMaxPolygon = 3 + kPlanes;  // a triangle clipped by 6 planes has at most 9 corners
+// A triangle whose box is narrower than this many columns is drawn by testing each pixel of
+// its box against the three edge functions, stepped by integer adds (exact, as the spans):
+// cheaper than finding each row's span when a row holds a few pixels (as most of a detailed
+// mesh's triangles at 512² are: armadillo 11.5 → 7.0 ms, triceratops 1.33 → 0.84 ms; 12 to 32
+// columns measured alike).
+constexpr int kScanAllColumns = 16;
 
 // Signed distances of a clip-space point to the clipping planes (inside when >= 0): near,
 // far, then the guard band's x and y sides.
@@ -80,9 +87,17 @@ int64_t ceil_div(int64_t n, int64_t d) { return -floor_div(-n, d); }  // d > 0
 // largest |z| (tol::kFloatDepthMantissaBits).
 double float_depth_step(double zmax) {
   if (!(zmax > 0.0)) return std::ldexp(1.0, -126 - tol::kFloatDepthMantissaBits);
-  int e = 0;
-  std::frexp(zmax, &e);  // zmax = f 2^e, f in [0.5, 1): the IEEE exponent is e - 1
-  return std::ldexp(1.0, e - 1 - tol::kFloatDepthMantissaBits);
+  // zmax = f 2^e, f in [1, 2): its IEEE exponent e, read from its bits (frexp's e − 1; no libm
+  // call on this per-triangle path), and 2^(e − mantissa bits) built from bits alike.
+  const uint64_t bits = std::bit_cast<uint64_t>(zmax);
+  const int biased = int((bits >> 52) & 0x7ff);
+  const int step = biased - tol::kFloatDepthMantissaBits;  // the biased exponent of the result
+  if (biased == 0 || biased == 0x7ff || step <= 0) {  // subnormal, infinite, or a subnormal step
+    int e = 0;
+    std::frexp(zmax, &e);
+    return std::ldexp(1.0, e - 1 - tol::kFloatDepthMantissaBits);
+  }
+  return std::bit_cast<double>(uint64_t(step) << 52);
 }
 
 void setup_snapped(int64_t (&X)[3], int64_t (&Y)[3], double (&z)[3], uint32_t id, int width, int height,
@@ -115,7 +130,8 @@ void setup_snapped(int64_t (&X)[3], int64_t (&Y)[3], double (&z)[3], uint32_t id
     t.a[k] = -dy * kOne;
     t.b[k] = dx * kOne;
     t.c[k] = dx * (kHalf - Y[k]) - dy * (kHalf - X[k]) - (top_left ? 0 : 1);
-    t.inv_a[k] = t.a[k] == 0 ? 0.0 : 1.0 / double(t.a[k] < 0 ? -t.a[k] : t.a[k]);
+    // (Only the span search of a wide triangle uses it.)
+    t.inv_a[k] = t.a[k] == 0 || t.col1 - t.col0 < kScanAllColumns ? 0.0 : 1.0 / double(t.a[k] < 0 ? -t.a[k] : t.a[k]);
   }
 
   // Depth: window z is linear in screen space; the plane through the snapped corners.
@@ -205,6 +221,26 @@ void setup_line(glm::dvec4 a, glm::dvec4 b, uint32_t id, int width, int height, 
 
 void draw_triangle(const Triangle& t, const Band& band) {
   const int j0 = std::max(t.row0, band.row0), j1 = std::min(t.row1, band.row1 - 1);
+  if (t.col1 - t.col0 < kScanAllColumns) {  // narrow: every pixel of the box tested, exactly
+    for (int j = j0; j <= j1; ++j) {
+      int64_t e0 = t.c[0] + t.b[0] * j + t.a[0] * t.col0;
+      int64_t e1 = t.c[1] + t.b[1] * j + t.a[1] * t.col0;
+      int64_t e2 = t.c[2] + t.b[2] * j + t.a[2] * t.col0;
+      const size_t row = size_t(j - band.row0) * size_t(band.width);
+      float* depth = band.depth + row;
+      uint32_t* ids = band.ids + row;
+      const double zr = t.z00 + t.dzdy * j;
+      for (int i = t.col0; i <= t.col1; ++i, e0 += t.a[0], e1 += t.a[1], e2 += t.a[2]) {
+        if ((e0 | e1 | e2) < 0) continue;  // outside an edge
+        const float z = float(std::clamp(zr + t.dzdx * double(i), 0.0, 1.0));
+        if (z < depth[i]) {
+          depth[i] = z;
+          ids[i] = t.id;
+        }
+      }
+    }
+    return;
+  }
   for (int j = j0; j <= j1; ++j) {
     int64_t lo = t.col0, hi = t.col1;
     // The columns where edge k's function e + a i is >= 0: a guess in double (no integer

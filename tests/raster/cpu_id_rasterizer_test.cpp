@@ -204,7 +204,8 @@ TEST(cpu_id_image, agrees_with_gl_on_the_sample_meshes) {
 }
 
 // The image does not depend on how many threads draw it: byte-identical for 1, 2 and 3
-// threads, at a size of many bands, with the lines crossing bands.
+// threads, at a size of many bands, with the lines crossing bands; and a small image drawn
+// whole by one thread equals the one two threads draw in bands.
 TEST(cpu_id_image, threads_give_the_same_image) {
   const auto g = sample_geometry("armadillo");
   const MeshGeometry cube = geometry_of({{make_cube(1.0)}});
@@ -217,6 +218,13 @@ TEST(cpu_id_image, threads_give_the_same_image) {
   EXPECT_EQ(two.render(cam, d.features, 1.5).ids, a.ids);
   EXPECT_EQ(three.render(cam, d.features, 1.5).ids, a.ids);
   EXPECT_EQ(one.render(cam, d.features, 1.5).ids, a.ids);  // and again: deterministic
+  // A small image: one thread draws it whole, each face as it is set up; two in bands.
+  const IdImage s = one.render(cam, d.features, 0.5);
+  ASSERT_LE(double(s.width) * s.height, double(CpuIdRasterizer::kOneBandMaxPixels));
+  const IdImage s2 = two.render(cam, d.features, 0.5);
+  EXPECT_EQ(s2.ids, s.ids);
+  EXPECT_EQ(s2.feature_shown, s.feature_shown);
+  EXPECT_EQ(two.render(cam, d.features, 1.5).feature_shown, a.feature_shown);
 }
 
 // The cube from a corner, its 9 feature lines drawn: the same image as GL's, pixel for
