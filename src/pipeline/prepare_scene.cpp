@@ -157,7 +157,10 @@ PreparedScene prepare_scene(const Scene& scene) {
     const glm::dmat4 to_world = sm.fit ? sm.transform * fit_transform(loaded.soup) : sm.transform;
     if (sm.procedural == "wave")  // re-made at each frame's time (scene_shape.h)
       out.deforming.push_back({uint32_t(i), uint32_t(out.geometry.positions.size()), to_world, sm.wave});
-    append_geometry(out.geometry, std::move(loaded.soup), to_world, uint32_t(i));
+    // The edge index (the edges around each vertex, by sharpness) serves the randomized
+    // silhouette search alone: a mesh of a million faces loads 0.1 s sooner without it.
+    append_geometry(out.geometry, std::move(loaded.soup), to_world, uint32_t(i),
+                    scene.frame.detect.method == DetectMethod::Random);
   }
   if (out.geometry.n_faces() == 0)
     throw InputError(scene.source, "nothing to draw: the scene has no (non-degenerate) faces");

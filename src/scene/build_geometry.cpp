@@ -55,7 +55,7 @@ namespace {
 /// append_geometry; with `release` (the mesh itself, handed over), its memory is given back
 /// before the edge index is made, which is when loading needs the most.
 void append_soup(MeshGeometry& g, const MeshSoup& mesh, const glm::dmat4& to_world,
-                 uint32_t mesh_index, MeshSoup* release) {
+                 uint32_t mesh_index, MeshSoup* release, bool index_edges = true) {
   const uint32_t vbase = uint32_t(g.positions.size());
   const size_t first_edge = g.edges.size();
   const bool flip = glm::determinant(glm::dmat3(to_world)) < 0.0;
@@ -121,7 +121,7 @@ void append_soup(MeshGeometry& g, const MeshSoup& mesh, const glm::dmat4& to_wor
   }
   face_index = {};
   if (release) *release = {};
-  extend_edge_index(g, vbase, first_edge);  // the edges around each vertex, by sharpness
+  if (index_edges) extend_edge_index(g, vbase, first_edge);  // the edges around each vertex, by sharpness
 }
 
 }  // namespace
@@ -132,8 +132,8 @@ void append_geometry(MeshGeometry& g, const MeshSoup& mesh, const glm::dmat4& to
 }
 
 void append_geometry(MeshGeometry& g, MeshSoup&& mesh, const glm::dmat4& to_world,
-                     uint32_t mesh_index) {
-  append_soup(g, mesh, to_world, mesh_index, &mesh);
+                     uint32_t mesh_index, bool index_edges) {
+  append_soup(g, mesh, to_world, mesh_index, &mesh, index_edges);
 }
 
 void append_geometry(MeshGeometry& g, const Mesh& mesh, const glm::dmat4& to_world,

@@ -23,8 +23,10 @@ void append_geometry(MeshGeometry& g, const MeshSoup& mesh, const glm::dmat4& to
                      uint32_t mesh_index);
 /// The same, handing the mesh over: its memory is given back before the edge index is made
 /// (a mesh of 4 M faces: about 200 MB less at the peak of loading). mesh is left empty.
+/// index_edges false leaves g.edge_index alone (incomplete: has_edge_index is then false),
+/// for geometry that no randomized detection will search (docs/performance.md, "Loading").
 void append_geometry(MeshGeometry& g, MeshSoup&& mesh, const glm::dmat4& to_world,
-                     uint32_t mesh_index);
+                     uint32_t mesh_index, bool index_edges = true);
 /// The same for an OpenMesh mesh: faces marked "inkline:degenerate" are the degenerate ones,
 /// faces OpenMesh marked non-manifold the non-manifold ones (soup_of, load_mesh.h).
 void append_geometry(MeshGeometry& g, const Mesh& mesh, const glm::dmat4& to_world,

@@ -43,10 +43,14 @@ TEST(scene_shape, frame_time_starts_at_the_timeline) {
 // re-made at other times with the same faces and edges, only positions and what follows
 // from them changing.
 TEST(scene_shape, the_wave_keeps_its_faces_and_moves_its_vertices) {
-  const Scene s = waves_sample();
+  Scene s = waves_sample();
   ASSERT_EQ(s.meshes.size(), 1u);
   ASSERT_EQ(s.meshes[0].procedural, "wave");
+  // The edge index is made only for the randomized silhouette search, and kept sorted.
+  EXPECT_FALSE(has_edge_index(prepare_scene(s).geometry));
+  s.frame.detect.method = DetectMethod::Random;
   const PreparedScene p = prepare_scene(s);
+  ASSERT_TRUE(has_edge_index(p.geometry));
   ASSERT_EQ(p.deforming.size(), 1u);
   const WaveOptions& o = p.deforming[0].wave;
   EXPECT_EQ(p.geometry.n_faces(), size_t(2 * o.cells * o.cells));
