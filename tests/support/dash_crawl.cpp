@@ -18,59 +18,6 @@ glm::dvec2 point_at(const std::vector<glm::dvec2>& line, const std::vector<doubl
   return line[i - 1] + (line[i] - line[i - 1]) * t;
 }
 
-// f(centre, length) for every drawn dash. A path with a dash array holds one dash per "on"
-// interval of its pattern (started stroke-dashoffset into it); a dash counts, at the centre
-// of its interval, when that centre lies on the path (a dash cut by the path's end is
-// counted where its pattern puts it). A path without one is itself a dash, centred at half
-// its length.
-template <class F>
-void each_dash(const std::string& file, F f) {
-  for (const SvgPath& path : svg_paths(file)) {
-    if (path.hatching) continue;
-    const std::vector<double> dash = svg_numbers(style_value(path.style, "stroke-dasharray"));
-    const std::vector<double> offset = svg_numbers(style_value(path.style, "stroke-dashoffset"));
-    for (const auto& line : path.subpaths) {
-      if (line.size() < 2) continue;
-      std::vector<double> s{0.0};
-      for (size_t i = 1; i < line.size(); ++i) s.push_back(s.back() + glm::length(line[i] - line[i - 1]));
-      const double length = s.back();
-      if (dash.empty()) {
-        f(point_at(line, s, length * 0.5), length);
-        continue;
-      }
-      double period = 0.0;
-      for (double v : dash) period += v;
-      if (!(period > 0.0)) continue;
-      const double o = offset.empty() ? 0.0 : offset[0];
-      // Pattern position x is at arc length x − o; every period from before the start.
-      for (double base = std::floor(o / period) * period - period; base - o <= length; base += period) {
-        double at = base;
-        for (size_t j = 0; j < dash.size(); at += dash[j], ++j) {
-          if (j % 2 == 1) continue;  // the gaps
-          const double c = at + dash[j] * 0.5 - o;
-          if (c >= 0.0 && c <= length) f(point_at(line, s, c), dash[j]);
-        }
-      }
-    }
-  }
-}
-
-}  // namespace
-
-std::vector<glm::dvec2> dash_centres(const std::string& svg_file) {
-  std::vector<glm::dvec2> out;
-  each_dash(svg_file, [&](glm::dvec2 c, double) { out.push_back(c); });
-  return out;
-}
-
-std::vector<double> dash_lengths(const std::string& svg_file) {
-  std::vector<double> out;
-  each_dash(svg_file, [&](glm::dvec2, double len) { out.push_back(len); });
-  return out;
-}
-
-namespace {
-
 // A path of a dashed SVG as the measure sees it: its polyline, arc lengths and pattern.
 struct DashedLine {
   std::vector<glm::dvec2> points;
@@ -99,6 +46,40 @@ std::vector<DashedLine> dashed_lines(const std::string& file) {
   return out;
 }
 
+// f(centre, arc length, length) for every drawn dash of d. A path with a dash array holds one
+// dash per "on" interval of its pattern (started stroke-dashoffset into it); a dash counts,
+// at the centre of its interval, when that centre lies on the path (a dash cut by the path's
+// end is counted where its pattern puts it). A path without one is itself a dash, centred at
+// half its length.
+template <class F>
+void each_dash_of(const DashedLine& d, F f) {
+  const double length = d.s.back();
+  if (d.dash.empty()) {
+    f(point_at(d.points, d.s, length * 0.5), length * 0.5, length);
+    return;
+  }
+  double period = 0.0;
+  for (double v : d.dash) period += v;
+  if (!(period > 0.0)) return;
+  const double o = d.offset;
+  // Pattern position x is at arc length x − o; every period from before the start.
+  for (double base = std::floor(o / period) * period - period; base - o <= length; base += period) {
+    double at = base;
+    for (size_t j = 0; j < d.dash.size(); at += d.dash[j], ++j) {
+      if (j % 2 == 1) continue;  // the gaps
+      const double c = at + d.dash[j] * 0.5 - o;
+      if (c >= 0.0 && c <= length) f(point_at(d.points, d.s, c), c, d.dash[j]);
+    }
+  }
+}
+
+// f(centre, length) for every drawn dash of the file.
+template <class F>
+void each_dash(const std::string& file, F f) {
+  for (const DashedLine& d : dashed_lines(file))
+    each_dash_of(d, [&](glm::dvec2 p, double, double len) { f(p, len); });
+}
+
 // The distance along the pattern from pattern position x to the nearest dash centre [px].
 double to_dash_centre(const std::vector<double>& dash, double x) {
   double period = 0.0;
@@ -114,9 +95,21 @@ double to_dash_centre(const std::vector<double>& dash, double x) {
   return best;
 }
 
+constexpr double kEndPx = 0.5;  // a nearest point this near a path's end is at the end [px]
+
 }  // namespace
 
-constexpr double kEndPx = 0.5;  // a nearest point this near a path's end is at the end
+std::vector<glm::dvec2> dash_centres(const std::string& svg_file) {
+  std::vector<glm::dvec2> out;
+  each_dash(svg_file, [&](glm::dvec2 c, double) { out.push_back(c); });
+  return out;
+}
+
+std::vector<double> dash_lengths(const std::string& svg_file) {
+  std::vector<double> out;
+  each_dash(svg_file, [&](glm::dvec2, double len) { out.push_back(len); });
+  return out;
+}
 
 JumpCauses jump_causes(const std::string& before_svg, const std::string& next_svg, double radius_px) {
   JumpCauses out;
@@ -124,21 +117,10 @@ JumpCauses jump_causes(const std::string& before_svg, const std::string& next_sv
   const std::vector<DashedLine> lines = dashed_lines(before_svg);
   for (const DashedLine& d : dashed_lines(next_svg)) {
     std::vector<std::pair<glm::dvec2, double>> centres;  // position, arc length along d
+    each_dash_of(d, [&](glm::dvec2 p, double c, double) { centres.push_back({p, c}); });
     double period = 0.0;
     for (double v : d.dash) period += v;
     const double length = d.s.back();
-    if (!(period > 0.0)) {
-      centres.push_back({point_at(d.points, d.s, length * 0.5), length * 0.5});
-    } else {
-      for (double base = std::floor(d.offset / period) * period - period; base - d.offset <= length; base += period) {
-        double at = base;
-        for (size_t j = 0; j < d.dash.size(); at += d.dash[j], ++j) {
-          if (j % 2 == 1) continue;
-          const double c = at + d.dash[j] * 0.5 - d.offset;
-          if (c >= 0.0 && c <= length) centres.push_back({point_at(d.points, d.s, c), c});
-        }
-      }
-    }
     for (const auto& [p, c] : centres) {
       ++out.dashes;
       if (jumped_share(before, {p}, radius_px) == 0.0) continue;
