@@ -70,6 +70,46 @@ void run_chunks(int n_threads, size_t n_chunks, const Chunk& chunk) {
 
 constexpr size_t kSetupChunk = 4096;  // vertices or faces a thread sets up at a time
 
+// Each face's closed component, or empty when the geometry is not closed: every side of
+// every face is one edge's, each edge has a face on both sides, and those run it opposite
+// ways (a surface consistently oriented). Faces meeting at edges are one component.
+std::vector<uint32_t> closed_components(const MeshGeometry& g) {
+  const size_t n = g.faces.size();
+  if (n == 0 || 2 * g.edges.size() != 3 * n) return {};
+  auto runs = [&](uint32_t f, uint32_t a, uint32_t b) {  // whether face f's boundary runs a -> b
+    const glm::uvec3& c = g.faces[f];
+    return (c[0] == a && c[1] == b) || (c[1] == a && c[2] == b) || (c[2] == a && c[0] == b);
+  };
+  std::vector<uint32_t> parent(n);
+  for (uint32_t f = 0; f < n; ++f) parent[f] = f;
+  auto root = [&](uint32_t f) {
+    while (parent[f] != f) f = parent[f] = parent[parent[f]];
+    return f;
+  };
+  for (const MeshEdge& e : g.edges) {
+    if (e.f0 >= n || e.f1 >= n || !runs(e.f0, e.v0, e.v1) || !runs(e.f1, e.v1, e.v0)) return {};
+    const uint32_t a = root(e.f0), b = root(e.f1);
+    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+  }
+  for (uint32_t f = 0; f < n; ++f) parent[f] = root(f);
+  return parent;  // a component is named by its lowest face
+}
+
+// Whether every closed component encloses a positive volume with its corners in order
+// (counter-clockwise seen from outside: its front faces are the ones seen from outside).
+bool outward(const std::vector<uint32_t>& component, const std::vector<glm::dvec3>& positions,
+             const std::vector<glm::uvec3>& faces) {
+  if (component.empty()) return false;
+  std::vector<double> volume(faces.size(), 0.0);  // six times it, by the component's lowest face
+  for (size_t f = 0; f < faces.size(); ++f) {
+    const glm::uvec3& c = faces[f];
+    volume[component[f]] += glm::dot(positions[c[0]], glm::cross(positions[c[1]], positions[c[2]]));
+  }
+  for (size_t f = 0; f < faces.size(); ++f)
+    if (component[f] == f && !(volume[f] > 0.0)) return false;
+  return true;
+}
+
 std::vector<glm::dvec3> positions_relative_to(const MeshGeometry& g, glm::dvec3 origin) {
   std::vector<glm::dvec3> out;
   out.reserve(g.positions.size());
@@ -84,6 +124,8 @@ struct CpuIdRasterizer::Impl {
   std::vector<glm::dvec3> positions;  // relative to origin
   std::vector<glm::uvec3> faces;
   std::vector<glm::uvec2> edge_vertices;  // v0, v1 of each MeshGeometry edge
+  std::vector<uint32_t> component;  // each face's closed component (empty: not closed)
+  bool closed_outward = false;      // closed, and every component faces out (outward())
   int threads = 0;             // 0: the process's thread count (core/parallel.h)
   bool threads_given = false;  // else only for large images
   // Scratch, kept between frames.
@@ -105,6 +147,8 @@ CpuIdRasterizer::CpuIdRasterizer(const MeshGeometry& g, int threads) : impl_(std
   for (const MeshEdge& e : g.edges) m.edge_vertices.emplace_back(e.v0, e.v1);
   m.threads = threads;
   m.threads_given = threads > 0;
+  m.component = closed_components(g);
+  m.closed_outward = outward(m.component, m.positions, m.faces);
 }
 
 CpuIdRasterizer::~CpuIdRasterizer() = default;
@@ -115,6 +159,7 @@ void CpuIdRasterizer::move_to(const MeshGeometry& g) {
       g.positions.size() != m.positions.size())
     throw InternalError("inkline: the ID rasterizer was moved to other geometry");
   m.positions = positions_relative_to(g, m.origin);
+  m.closed_outward = outward(m.component, m.positions, m.faces);
 }
 
 IdImage CpuIdRasterizer::render(const Camera& cam, const std::vector<FeatureEdge>& features,
@@ -147,10 +192,17 @@ IdImage CpuIdRasterizer::render(const Camera& cam, const std::vector<FeatureEdge
     for (size_t v = v0; v < v1; ++v)
       m.vertices[v] = cpu_raster::make_vertex(mvp * glm::dvec4(m.positions[v], 1.0), W, H);
   });
+  // Back faces are left out where no ray can see one first: the surfaces are closed and face
+  // out, and the near plane cuts none of them (every vertex in front of it), so a ray meets a
+  // front face where it enters a surface before any back face where it leaves (docs/
+  // performance.md, "Back faces").
+  bool near_cuts = false;
+  for (const cpu_raster::Vertex& v : m.vertices) near_cuts = near_cuts || (v.outside & cpu_raster::kNearPlaneBit);
+  const bool cull_back = m.closed_outward && !near_cuts;
   auto setup_face = [&](size_t f, std::vector<cpu_raster::Triangle>& out) {
     const glm::uvec3& c = m.faces[f];
     cpu_raster::setup_triangle(m.vertices[c[0]], m.vertices[c[1]], m.vertices[c[2]], uint32_t(f + 1), W, H,
-                               tol::kFaceOffsetFactor, tol::kFaceOffsetUnits, out);
+                               tol::kFaceOffsetFactor, tol::kFaceOffsetUnits, out, cull_back);
   };
   auto setup_lines = [&] {
     m.lines.resize(1);

@@ -101,9 +101,11 @@ double float_depth_step(double zmax) {
 }
 
 void setup_snapped(int64_t (&X)[3], int64_t (&Y)[3], double (&z)[3], uint32_t id, int width, int height,
-                   double factor, double units, std::vector<Triangle>& out) {
+                   double factor, double units, std::vector<Triangle>& out, bool cull_back) {
   int64_t area2 = (X[1] - X[0]) * (Y[2] - Y[0]) - (X[2] - X[0]) * (Y[1] - Y[0]);
   if (area2 == 0) return;  // zero area: no pixels (as GL)
+  // Image y runs down: counter-clockwise in GL's window (a front face) is area2 < 0 here.
+  if (cull_back && area2 > 0) return;
   if (area2 < 0) {         // both facings are drawn: make the corners run one way
     std::swap(X[1], X[2]);
     std::swap(Y[1], Y[2]);
@@ -169,12 +171,12 @@ Vertex make_vertex(const glm::dvec4& clip, int width, int height) {
 }
 
 void setup_triangle(const Vertex& a, const Vertex& b, const Vertex& c, uint32_t id, int width, int height,
-                    double factor, double units, std::vector<Triangle>& out) {
+                    double factor, double units, std::vector<Triangle>& out, bool cull_back) {
   if (a.outside & b.outside & c.outside) return;  // wholly outside one plane
   if ((a.outside | b.outside | c.outside) == 0) {
     int64_t X[3] = {a.x, b.x, c.x}, Y[3] = {a.y, b.y, c.y};
     double z[3] = {a.z, b.z, c.z};
-    setup_snapped(X, Y, z, id, width, height, factor, units, out);
+    setup_snapped(X, Y, z, id, width, height, factor, units, out, cull_back);
     return;
   }
   std::array<glm::dvec4, kMaxPolygon> poly{a.clip, b.clip, c.clip};
@@ -192,7 +194,7 @@ void setup_triangle(const Vertex& a, const Vertex& b, const Vertex& c, uint32_t 
       Y[i] = snap(tri[i]->y);
       z[i] = tri[i]->z;
     }
-    setup_snapped(X, Y, z, id, width, height, factor, units, out);
+    setup_snapped(X, Y, z, id, width, height, factor, units, out, cull_back);
   }
 }
 

@@ -35,6 +35,9 @@ struct Band {
   float* depth = nullptr;
 };
 
+/// The bit of Vertex::outside for the near plane.
+constexpr unsigned kNearPlaneBit = 1u;
+
 /// A mesh vertex seen by the camera: its clip-space position, which clipping planes it is
 /// outside of, and (when inside them all) its snapped window position, made once a frame.
 struct Vertex {
@@ -48,9 +51,10 @@ Vertex make_vertex(const glm::dvec4& clip, int width, int height);
 /// Clips the triangle against near, far and the guard band (only when a corner is outside
 /// one) and appends what is left, as a fan of triangles with this id, set up for a width ×
 /// height image with the face offset (glPolygonOffset(factor, units) for a float depth
-/// buffer). Zero-area triangles (after snapping) and those outside the image add nothing.
+/// buffer). Zero-area triangles (after snapping) and those outside the image add nothing;
+/// with cull_back, nor do those whose corners run clockwise in GL's window (back faces).
 void setup_triangle(const Vertex& a, const Vertex& b, const Vertex& c, uint32_t id, int width, int height,
-                    double factor, double units, std::vector<Triangle>& out);
+                    double factor, double units, std::vector<Triangle>& out, bool cull_back = false);
 
 /// Clips the segment against near, far and the guard band and appends it, if any is left.
 void setup_line(glm::dvec4 a, glm::dvec4 b, uint32_t id, int width, int height, std::vector<Line>& out);

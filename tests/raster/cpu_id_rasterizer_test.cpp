@@ -228,7 +228,10 @@ TEST(cpu_id_image, threads_give_the_same_image) {
 }
 
 // The cube from a corner, its 9 feature lines drawn: the same image as GL's, pixel for
-// pixel but for a few where rounding differs (GL computes in float, this in double).
+// pixel but for a few where rounding differs (GL computes in float, this in double), and
+// for the outline's pixels where GL's back faces won the depth test: the CPU rasterizer
+// leaves out the back faces of a closed, outward surface wholly beyond the near plane, and
+// shows there a front face at the same outline (sharing a corner with it).
 TEST(cpu_id_image, cube_matches_gl_pixel_for_pixel) {
   const MeshGeometry g = geometry_of({{make_cube(1.0)}});
   const Camera cam = look_at(g, {2.5, -2.5, 1.8});
@@ -236,9 +239,29 @@ TEST(cpu_id_image, cube_matches_gl_pixel_for_pixel) {
   CpuIdRasterizer cpu(g);
   GlIdRasterizer gl(g);
   const IdImage a = cpu.render(cam, d.features, 1.0), b = gl.render(cam, d.features, 1.0);
-  size_t differ = 0;
-  for (size_t p = 0; p < a.ids.size(); ++p) differ += a.ids[p] != b.ids[p];
-  std::printf("cube: %zu of %zu px differ\n", differ, a.ids.size());
+  auto front = [&](uint32_t id) {
+    const uint32_t f = id - 1;
+    return is_front_facing(cam, g.face_normals[f], g.positions[g.faces[f][0]]);
+  };
+  auto share_vertex = [&](uint32_t fa, uint32_t fb) {
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        if (g.faces[fa][i] == g.faces[fb][j]) return true;
+    return false;
+  };
+  size_t differ = 0, back = 0;
+  for (size_t p = 0; p < a.ids.size(); ++p) {
+    if (a.ids[p] == b.ids[p]) continue;
+    const bool gl_back = (b.ids[p] != IdImage::kBackground && !b.is_feature(b.ids[p])) && !front(b.ids[p]);
+    if (gl_back) {
+      ++back;
+      ASSERT_TRUE((a.ids[p] != IdImage::kBackground && !a.is_feature(a.ids[p])) && front(a.ids[p])) << p;
+      EXPECT_TRUE(share_vertex(a.ids[p] - 1, b.ids[p] - 1)) << p;
+    } else {
+      ++differ;
+    }
+  }
+  std::printf("cube: %zu of %zu px differ, and %zu where GL shows a back face\n", differ, a.ids.size(), back);
   EXPECT_LE(differ, 10u);
 }
 
@@ -264,6 +287,55 @@ double share_agreeing_with_gl(const MeshGeometry& g, const Camera& cam, bool all
 
 // The eye inside a sphere, near its surface: nearly every triangle behind the eye crosses the
 // near plane and is clipped; the image is GL's on nearly every pixel.
+// Where a back face can be seen first, none is left out: a cube whose faces all run the
+// other way (closed, but facing in), a box without its top (open) and a cube cut by the near
+// plane all give GL's image.
+TEST(cpu_id_image, back_faces_are_kept_where_they_can_be_seen) {
+  MeshGeometry inward = geometry_of({{make_cube(1.0)}});
+  for (glm::uvec3& f : inward.faces) std::swap(f[1], f[2]);
+  for (glm::dvec3& n : inward.face_normals) n = -n;
+  for (MeshEdge& e : inward.edges) std::swap(e.v0, e.v1);  // f0 still runs v0 -> v1
+  const Mesh cube = make_cube(1.0);
+  Mesh box;  // the cube without the faces of its top
+  std::vector<Mesh::VertexHandle> vs;
+  for (const auto v : cube.vertices()) vs.push_back(box.add_vertex(cube.point(v)));
+  for (const auto f : cube.faces()) {
+    if (cube.calc_face_normal(f)[2] > 0.5) continue;
+    std::vector<Mesh::VertexHandle> corners;
+    for (const auto v : cube.fv_range(f)) corners.push_back(vs[size_t(v.idx())]);
+    box.add_face(corners);
+  }
+  const MeshGeometry open = geometry_of({{box}});
+  ASSERT_EQ(open.n_faces(), 10u);
+  for (const MeshGeometry* g : {static_cast<const MeshGeometry*>(&inward), &open}) {
+    const Camera cam = look_at(*g, {2.5, -2.5, 1.8});
+    const DetectedEdges d = detect_edges(*g, cam);
+    CpuIdRasterizer cpu(*g);
+    GlIdRasterizer gl(*g);
+    const IdImage a = cpu.render(cam, d.features, 1.0), b = gl.render(cam, d.features, 1.0);
+    size_t differ = 0;
+    for (size_t p = 0; p < a.ids.size(); ++p) differ += a.ids[p] != b.ids[p];
+    EXPECT_LE(differ, 10u) << (g == &open ? "open box" : "inward cube");
+  }
+  // A closed, outward cube whose near corner the near plane cuts off: its inside shows.
+  const MeshGeometry g = geometry_of({{make_cube(1.0)}});
+  Camera cam = look_at(g, {2.5, -2.5, 1.8});
+  cam.near_plane = glm::length(cam.eye) - 0.5;  // the corner nearest the eye is 0.87 nearer than the centre
+  const DetectedEdges d = detect_edges(g, cam);
+  CpuIdRasterizer cpu(g);
+  GlIdRasterizer gl(g);
+  const IdImage a = cpu.render(cam, d.features, 1.0), b = gl.render(cam, d.features, 1.0);
+  size_t differ = 0, inside = 0;
+  for (size_t p = 0; p < a.ids.size(); ++p) {
+    differ += a.ids[p] != b.ids[p];
+    const uint32_t id = b.ids[p];
+    inside += id != IdImage::kBackground && !b.is_feature(id) &&
+              !is_front_facing(cam, g.face_normals[id - 1], g.positions[g.faces[id - 1][0]]);
+  }
+  EXPECT_GT(inside, 1000u);  // the cut shows the back faces inside
+  EXPECT_LE(differ, 10u) << "cut by the near plane";
+}
+
 TEST(cpu_id_image, near_plane_crossings_are_clipped_as_gl) {
   const MeshGeometry g = geometry_of({{make_uv_sphere(0.5, 48, 24)}});
   const Camera cam = look_at(g, {0.0, -0.49, 0.02}, {0.3, 0.0, 0.1}, 128, 96);
