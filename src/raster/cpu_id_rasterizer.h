@@ -23,7 +23,7 @@ class CpuIdRasterizer final : public IdRasterizer {
   /// One thread draws an image of up to this many pixels whole (one band), each face as
   /// soon as it is set up: no bins, and no list of set-up triangles (144 bytes each) written
   /// and read back, which for a mesh whose triangles cover a pixel or two cost more than the
-  /// cache saved (docs/performance.md, "Sequence frames"). Two threads sharing such an image
+  /// cache saved (docs/performance.md, "ID images without OpenGL"). Two threads sharing such an image
   /// by faces, each into an image of its own merged after, measured slower (armadillo at
   /// 512²: 7.1 ms against 5.5 on one): the drawing is bound by memory, not by the core.
   static constexpr long kOneBandMaxPixels = 1L << 20;  // [ID px], 1024²
