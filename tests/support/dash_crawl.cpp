@@ -97,6 +97,31 @@ double to_dash_centre(const std::vector<double>& dash, double x) {
 
 constexpr double kEndPx = 0.5;  // a nearest point this near a path's end is at the end [px]
 
+// Whether each of next's centres lies farther than radius_px from every centre of before.
+std::vector<bool> jumped_centres(const std::vector<glm::dvec2>& before, const std::vector<glm::dvec2>& next,
+                                 double radius_px) {
+  // A grid of cells radius_px wide: a centre's near ones are in its cell's 3 × 3.
+  const double cell = std::max(radius_px, 1e-9);
+  std::map<std::pair<long, long>, std::vector<glm::dvec2>> grid;
+  auto key = [&](glm::dvec2 p) { return std::make_pair(long(std::floor(p.x / cell)), long(std::floor(p.y / cell))); };
+  for (glm::dvec2 p : before) grid[key(p)].push_back(p);
+  std::vector<bool> out;
+  out.reserve(next.size());
+  for (glm::dvec2 p : next) {
+    const auto [cx, cy] = key(p);
+    bool near = false;
+    for (long dx = -1; dx <= 1 && !near; ++dx)
+      for (long dy = -1; dy <= 1 && !near; ++dy) {
+        auto it = grid.find({cx + dx, cy + dy});
+        if (it == grid.end()) continue;
+        for (glm::dvec2 q : it->second)
+          if (glm::length(p - q) <= radius_px) { near = true; break; }
+      }
+    out.push_back(!near);
+  }
+  return out;
+}
+
 }  // namespace
 
 std::vector<glm::dvec2> dash_centres(const std::string& svg_file) {
@@ -115,39 +140,48 @@ JumpCauses jump_causes(const std::string& before_svg, const std::string& next_sv
   JumpCauses out;
   const std::vector<glm::dvec2> before = dash_centres(before_svg);
   const std::vector<DashedLine> lines = dashed_lines(before_svg);
-  for (const DashedLine& d : dashed_lines(next_svg)) {
-    std::vector<std::pair<glm::dvec2, double>> centres;  // position, arc length along d
-    each_dash_of(d, [&](glm::dvec2 p, double c, double) { centres.push_back({p, c}); });
+  struct Centre {
+    glm::dvec2 p;
+    double c;  // arc length along its line
+    const DashedLine* line;
+  };
+  const std::vector<DashedLine> next_lines = dashed_lines(next_svg);
+  std::vector<Centre> centres;
+  std::vector<glm::dvec2> points;
+  for (const DashedLine& d : next_lines)
+    each_dash_of(d, [&](glm::dvec2 p, double c, double) { centres.push_back({p, c, &d}), points.push_back(p); });
+  const std::vector<bool> jumped = jumped_centres(before, points, radius_px);
+  out.dashes = centres.size();
+  for (size_t i = 0; i < centres.size(); ++i) {
+    if (!jumped[i]) continue;
+    ++out.jumped;
+    const auto& [p, c, d_line] = centres[i];
+    const DashedLine& d = *d_line;
     double period = 0.0;
     for (double v : d.dash) period += v;
     const double length = d.s.back();
-    for (const auto& [p, c] : centres) {
-      ++out.dashes;
-      if (jumped_share(before, {p}, radius_px) == 0.0) continue;
-      ++out.jumped;
-      // The nearest point of frame k's lines, and where it lies in its pattern.
-      double best = std::numeric_limits<double>::infinity(), best_s = 0.0;
-      const DashedLine* near = nullptr;
-      for (const DashedLine& a : lines)
-        for (size_t i = 1; i < a.points.size(); ++i) {
-          const glm::dvec2 u = a.points[i] - a.points[i - 1];
-          const double l2 = glm::dot(u, u);
-          const double t = l2 > 0.0 ? std::clamp(glm::dot(p - a.points[i - 1], u) / l2, 0.0, 1.0) : 0.0;
-          const double dist = glm::length(p - (a.points[i - 1] + t * u));
-          if (dist < best) best = dist, best_s = a.s[i - 1] + t * (a.s[i] - a.s[i - 1]), near = &a;
-        }
-      if (!near || best > radius_px) {
-        ++out.line_moved;
-      } else if (!near->dash.empty() && to_dash_centre(near->dash, best_s + near->offset) <= radius_px) {
-        // In phase here: the centre was off the path's end, or the line's own move added to
-        // the centre's along it took it past radius_px.
-        const bool at_end = best_s < kEndPx || best_s > near->s.back() - kEndPx;
-        ++(at_end ? out.end_crossed : out.line_moved);
-      } else if (std::min(c, length - c) < (period > 0.0 ? period : 16.0) / 4.0) {
-        ++out.pattern_at_end;
-      } else {
-        ++out.pattern_inside;
+    // The nearest point of frame k's lines, and where it lies in its pattern.
+    double best = std::numeric_limits<double>::infinity(), best_s = 0.0;
+    const DashedLine* near = nullptr;
+    for (const DashedLine& a : lines)
+      for (size_t j = 1; j < a.points.size(); ++j) {
+        const glm::dvec2 u = a.points[j] - a.points[j - 1];
+        const double l2 = glm::dot(u, u);
+        const double t = l2 > 0.0 ? std::clamp(glm::dot(p - a.points[j - 1], u) / l2, 0.0, 1.0) : 0.0;
+        const double dist = glm::length(p - (a.points[j - 1] + t * u));
+        if (dist < best) best = dist, best_s = a.s[j - 1] + t * (a.s[j] - a.s[j - 1]), near = &a;
       }
+    if (!near || best > radius_px) {
+      ++out.line_moved;
+    } else if (!near->dash.empty() && to_dash_centre(near->dash, best_s + near->offset) <= radius_px) {
+      // In phase here: the centre was off the path's end, or the line's own move added to
+      // the centre's along it took it past radius_px.
+      const bool at_end = best_s < kEndPx || best_s > near->s.back() - kEndPx;
+      ++(at_end ? out.end_crossed : out.line_moved);
+    } else if (std::min(c, length - c) < (period > 0.0 ? period : 16.0) / 4.0) {
+      ++out.pattern_at_end;
+    } else {
+      ++out.pattern_inside;
     }
   }
   return out;
@@ -156,25 +190,8 @@ JumpCauses jump_causes(const std::string& before_svg, const std::string& next_sv
 double jumped_share(const std::vector<glm::dvec2>& before, const std::vector<glm::dvec2>& next,
                     double radius_px) {
   if (next.empty()) return 0.0;
-  // A grid of cells radius_px wide: a centre's near ones are in its cell's 3 × 3.
-  const double cell = std::max(radius_px, 1e-9);
-  std::map<std::pair<long, long>, std::vector<glm::dvec2>> grid;
-  auto key = [&](glm::dvec2 p) { return std::make_pair(long(std::floor(p.x / cell)), long(std::floor(p.y / cell))); };
-  for (glm::dvec2 p : before) grid[key(p)].push_back(p);
-  size_t jumped = 0;
-  for (glm::dvec2 p : next) {
-    const auto [cx, cy] = key(p);
-    bool near = false;
-    for (long dx = -1; dx <= 1 && !near; ++dx)
-      for (long dy = -1; dy <= 1 && !near; ++dy) {
-        auto it = grid.find({cx + dx, cy + dy});
-        if (it == grid.end()) continue;
-        for (glm::dvec2 q : it->second)
-          if (glm::length(p - q) <= radius_px) { near = true; break; }
-      }
-    jumped += !near;
-  }
-  return double(jumped) / double(next.size());
+  const std::vector<bool> jumped = jumped_centres(before, next, radius_px);
+  return double(std::count(jumped.begin(), jumped.end(), true)) / double(next.size());
 }
 
 }  // namespace inkline::test
