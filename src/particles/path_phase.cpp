@@ -32,6 +32,19 @@ constexpr double kAgreePx = 1.0;  // [output px]
 /// consensus (or, stretching, its last knot) predicts has no phase for this path.
 constexpr double kOutlierShare = 0.25;  // [1]
 
+// The phases each knot's particle brought (the former paths nearby), read along the path
+// (negated for a particle running against it), not yet brought into [0, P).
+std::vector<std::vector<double>> knot_options(const std::vector<Knot>& knots, const std::vector<Particle>& particles) {
+  std::vector<std::vector<double>> out(knots.size());
+  for (size_t k = 0; k < knots.size(); ++k) {
+    const Particle& p = particles[knots[k].particle];
+    if (!p.has_phase) continue;
+    const std::vector<double> mine = p.carried.empty() ? std::vector<double>{p.phase} : p.carried;
+    for (double c : mine) out[k].push_back(knots[k].sign * c);
+  }
+  return out;
+}
+
 // Each knot's phase along the path: of the phases its particle brought (the former paths
 // nearby), the one that agrees with the path. The path's consensus is the phase at its
 // beginning most knots agree on (within kAgreePx); non-stretching, each knot takes the phase
@@ -39,17 +52,13 @@ constexpr double kOutlierShare = 0.25;  // [1]
 std::vector<std::optional<double>> agreeing_phases(const std::vector<Knot>& knots,
                                                    const std::vector<Particle>& particles, double P,
                                                    bool stretching) {
-  std::vector<std::vector<double>> options(knots.size());
+  std::vector<std::vector<double>> options = knot_options(knots, particles);
   std::vector<std::pair<double, uint32_t>> at0;  // each option, evaluated at the path's beginning
-  for (size_t k = 0; k < knots.size(); ++k) {
-    const Particle& p = particles[knots[k].particle];
-    if (!p.has_phase) continue;
-    const std::vector<double> mine = p.carried.empty() ? std::vector<double>{p.phase} : p.carried;
-    for (double c : mine) {
-      options[k].push_back(phase::norm(knots[k].sign * c, P));
-      at0.emplace_back(phase::norm(options[k].back() - knots[k].s, P), uint32_t(k));
+  for (size_t k = 0; k < knots.size(); ++k)
+    for (double& c : options[k]) {
+      c = phase::norm(c, P);
+      at0.emplace_back(phase::norm(c - knots[k].s, P), uint32_t(k));
     }
-  }
   std::vector<std::optional<double>> h(knots.size());
   if (at0.empty()) return h;
   // The densest window of width 2 kAgreePx on the circle of the period.
@@ -106,13 +115,9 @@ struct Run {
 std::vector<Run> phase_runs(const std::vector<Knot>& knots, const std::vector<Particle>& particles, double P,
                             std::vector<std::optional<double>>& h) {
   const double agree = kRunAgreeShare * P;
-  std::vector<std::vector<double>> at0(knots.size());  // each option, as the phase at s = 0
-  for (size_t k = 0; k < knots.size(); ++k) {
-    const Particle& p = particles[knots[k].particle];
-    if (!p.has_phase) continue;
-    const std::vector<double> mine = p.carried.empty() ? std::vector<double>{p.phase} : p.carried;
-    for (double c : mine) at0[k].push_back(phase::norm(knots[k].sign * c - knots[k].s, P));
-  }
+  std::vector<std::vector<double>> at0 = knot_options(knots, particles);  // as the phase at s = 0
+  for (size_t k = 0; k < knots.size(); ++k)
+    for (double& c : at0[k]) c = phase::norm(c - knots[k].s, P);
   auto near = [&](size_t k, double want) -> std::optional<double> {  // k's option nearest want
     std::optional<double> best;
     double off = agree;
