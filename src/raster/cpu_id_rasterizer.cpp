@@ -215,7 +215,12 @@ IdImage CpuIdRasterizer::render(const Camera& cam, const std::vector<FeatureEdge
                              m.lines[0]);
     }
   };
+  // Marks in `shown` the features that own a pixel of ids [begin, end).
   const uint32_t first_feature = img.n_faces + 1, n_features = uint32_t(features.size());
+  auto mark_shown = [&](const uint32_t* begin, const uint32_t* end, uint8_t* shown) {
+    for (const uint32_t* id = begin; id != end; ++id)
+      if (*id - first_feature < n_features) shown[*id - first_feature] = 1;  // (faces, 0 wrap)
+  };
 
   if (one_band) {  // each face set up and drawn at once: no list of set-up triangles kept
     const size_t n = size_t(W) * size_t(H);
@@ -232,9 +237,7 @@ IdImage CpuIdRasterizer::render(const Camera& cam, const std::vector<FeatureEdge
     setup_lines();
     for (const cpu_raster::Line& line : m.lines[0]) cpu_raster::draw_line(line, band);
     img.feature_shown.assign(features.size(), 0);
-    if (!m.lines[0].empty())
-      for (uint32_t id : img.ids)
-        if (id - first_feature < n_features) img.feature_shown[id - first_feature] = 1;  // (faces, 0 wrap)
+    if (!m.lines[0].empty()) mark_shown(img.ids.data(), img.ids.data() + n, img.feature_shown.data());
     return img;
   }
 
@@ -272,9 +275,7 @@ IdImage CpuIdRasterizer::render(const Camera& cam, const std::vector<FeatureEdge
       for (uint32_t i = m.line_bins.start[size_t(b)]; i < m.line_bins.start[size_t(b) + 1]; ++i)
         cpu_raster::draw_line(*m.line_bins.items[i], band);
       if (m.line_bins.start[size_t(b)] == m.line_bins.start[size_t(b) + 1]) continue;  // no line here
-      const uint32_t* const end = band.ids + size_t(band.row1 - band.row0) * size_t(W);
-      for (const uint32_t* id = band.ids; id != end; ++id)
-        if (*id - first_feature < n_features) mark[*id - first_feature] = 1;  // (faces, 0 wrap)
+      mark_shown(band.ids, band.ids + size_t(band.row1 - band.row0) * size_t(W), mark);
     }
   });
   img.feature_shown = std::move(shown[0]);
