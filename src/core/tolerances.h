@@ -88,6 +88,11 @@ constexpr double kCorrectionReachIdPx = 1.0;  // [ID-image px]
 /// Without it triceratops keeps 8 zig-zags (naive: 43), armadillo 11 (56); with it, 2 and 4.
 constexpr double kLinkBridgeFreePx = 1.0;  // [output px]
 
+/// Linking: a candidate is dropped before its angle is computed when cross > dot · tan θmax
+/// by more than this share (far above atan2's error of an ulp or two), so that every pair
+/// atan2 puts below θmax is still measured by it: the shortcut changes no decision.
+constexpr double kLinkTurnMarginRel = 1e-9;  // [1]
+
 /// Sine of the angle between a camera's up and view directions below which they count as
 /// parallel: glm::lookAt would build a degenerate basis.
 constexpr double kMinUpViewSine = 1e-6;  // [1]

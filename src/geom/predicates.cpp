@@ -3,6 +3,8 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_2_algorithms.h>
 
+#include <cmath>
+
 namespace inkline::geom {
 namespace {
 
@@ -10,6 +12,31 @@ using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using P = K::Point_2;
 
 P pt(glm::dvec2 v) { return P(v.x, v.y); }
+
+// The sign of (p − o)·(q − o), the angle at o: CGAL::angle(p, o, q), with a static filter in
+// front of CGAL's. Each of the two differences and two products rounds once and the sum once,
+// so the double result lies within 4u(|x| + |y|) of the exact one (u = 2^−53, x and y the
+// rounded products); 2^−50 (8u) covers that and the rounding of the bound itself. Past the
+// bound the double's sign is the exact sign; inside it, or where the products may have lost
+// bits below the normal range (or are not finite), CGAL's interval then exact arithmetic decide.
+int angle_sign(glm::dvec2 p, glm::dvec2 o, glm::dvec2 q) {
+  if (p == o || q == o) return 0;  // a zero vector: the dot is exactly 0 (ends that meet)
+  const double ax = p.x - o.x, ay = p.y - o.y, bx = q.x - o.x, by = q.y - o.y;
+  const double x = ax * bx, y = ay * by, d = x + y;
+  const double magnitude = std::fabs(x) + std::fabs(y);
+  constexpr double kRelativeBound = 0x1p-50;
+  constexpr double kSmallest = 0x1p-960;  // far above the subnormals: relative bounds hold
+  if (magnitude > kSmallest && magnitude < INFINITY) {
+    const double bound = kRelativeBound * magnitude;
+    if (d > bound) return 1;
+    if (d < -bound) return -1;
+  }
+  switch (CGAL::angle(pt(p), pt(o), pt(q))) {
+    case CGAL::ACUTE: return 1;
+    case CGAL::OBTUSE: return -1;
+    default: return 0;
+  }
+}
 
 }  // namespace
 
@@ -44,23 +71,15 @@ bool polygon_is_simple(const std::vector<glm::dvec2>& polygon) {
   return CGAL::is_simple_2(pts.begin(), pts.end(), K());
 }
 
-int dot_sign(glm::dvec2 o, glm::dvec2 p, glm::dvec2 q) {
-  switch (CGAL::angle(pt(p), pt(o), pt(q))) {
-    case CGAL::ACUTE: return 1;
-    case CGAL::OBTUSE: return -1;
-    default: return 0;
-  }
-}
+int dot_sign(glm::dvec2 o, glm::dvec2 p, glm::dvec2 q) { return angle_sign(p, o, q); }
 
 bool projects_strictly_inside(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b) {
   if (a == b) return false;
-  return CGAL::angle(pt(p), pt(a), pt(b)) == CGAL::ACUTE &&
-         CGAL::angle(pt(p), pt(b), pt(a)) == CGAL::ACUTE;
+  return angle_sign(p, a, b) > 0 && angle_sign(p, b, a) > 0;
 }
 
 bool projects_inside_closed(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b) {
-  return CGAL::angle(pt(p), pt(a), pt(b)) != CGAL::OBTUSE &&
-         CGAL::angle(pt(p), pt(b), pt(a)) != CGAL::OBTUSE;
+  return angle_sign(p, a, b) >= 0 && angle_sign(p, b, a) >= 0;
 }
 
 bool segments_overlap_collinearly(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c, glm::dvec2 d) {

@@ -47,21 +47,28 @@ Interval in_band(double k, double m, double lo, double hi) {
   return {std::min(t0, t1), std::max(t0, t1)};
 }
 
+// A kept piece pq with its frame, computed once: the unit vector along it and across it.
+struct Kept {
+  glm::dvec2 p{0.0}, q{0.0}, along{0.0}, across{0.0};
+  double len = 0.0;
+  explicit Kept(const Piece& piece) : p(piece.first), q(piece.second) {
+    len = glm::length(q - p);
+    if (len > 0.0) along = (q - p) / len, across = glm::dvec2(-along.y, along.x);
+  }
+};
+
 // {t : a + t d projects onto pq (closed) at most r from it}: the rectangle beside pq.
-Interval beside(glm::dvec2 a, glm::dvec2 d, glm::dvec2 p, glm::dvec2 q, double r) {
-  const glm::dvec2 u = q - p;
-  const double len = glm::length(u);
-  if (!(len > 0.0)) return {};
-  const glm::dvec2 along = u / len, across(-along.y, along.x);
-  const glm::dvec2 w = a - p;
-  return meet(in_band(glm::dot(w, along), glm::dot(d, along), 0.0, len),
-              in_band(glm::dot(w, across), glm::dot(d, across), -r, r));
+Interval beside(glm::dvec2 a, glm::dvec2 d, const Kept& k, double r) {
+  if (!(k.len > 0.0)) return {};
+  const glm::dvec2 w = a - k.p;
+  return meet(in_band(glm::dot(w, k.along), glm::dot(d, k.along), 0.0, k.len),
+              in_band(glm::dot(w, k.across), glm::dot(d, k.across), -r, r));
 }
 
 // {t : dist(a + t d, pq) <= r}: the capsule is convex, so this is the hull of the line's
 // meetings with its two end disks and the rectangle between them.
-Interval in_capsule(glm::dvec2 a, glm::dvec2 d, glm::dvec2 p, glm::dvec2 q, double r) {
-  return hull(hull(in_disk(a, d, p, r), in_disk(a, d, q, r)), beside(a, d, p, q, r));
+Interval in_capsule(glm::dvec2 a, glm::dvec2 d, const Kept& k, double r) {
+  return hull(hull(in_disk(a, d, k.p, r), in_disk(a, d, k.q, r)), beside(a, d, k, r));
 }
 
 /// Kept pieces, listed in the cells of a dense grid over the box `lo`–`hi` (every piece
@@ -74,25 +81,29 @@ class KeptGrid {
       : reach_(reach), lo_(lo - reach), cell_(cell_side(hi - lo + 2 * reach, pieces)),
         nx_(int64_t(std::floor((hi.x - lo.x + 2 * reach) / cell_)) + 1),
         ny_(int64_t(std::floor((hi.y - lo.y + 2 * reach) / cell_)) + 1),
-        cells_(size_t(nx_ * ny_)) {}
+        head_(size_t(nx_ * ny_), -1) {}
   void add(const Piece& p) {
     const int32_t id = int32_t(pieces_.size());
-    pieces_.push_back(p);
-    for_cells(p, [&](size_t cell) { cells_[cell].push_back(id); });
+    pieces_.emplace_back(p);
+    for_cells(p, [&](size_t cell) {
+      entries_.push_back({id, head_[cell]});
+      head_[cell] = int32_t(entries_.size() - 1);
+    });
   }
   // Whether every point of s lies within the reach of kept pieces: beside them
   // (round_ends false) or within the reach of any of their points (true).
   bool covers(const Piece& s, bool round_ends) {
     near_.clear();
-    for_cells(s, [&](size_t cell) { near_.insert(near_.end(), cells_[cell].begin(), cells_[cell].end()); });
+    for_cells(s, [&](size_t cell) {
+      for (int32_t k = head_[cell]; k >= 0; k = entries_[size_t(k)].next) near_.push_back(entries_[size_t(k)].piece);
+    });
     std::sort(near_.begin(), near_.end());
     near_.erase(std::unique(near_.begin(), near_.end()), near_.end());
     const glm::dvec2 d = s.second - s.first;
     cover_.clear();
     for (int32_t k : near_) {
-      const Piece& K = pieces_[size_t(k)];
-      const Interval c = meet(round_ends ? in_capsule(s.first, d, K.first, K.second, reach_)
-                                         : beside(s.first, d, K.first, K.second, reach_),
+      const Kept& K = pieces_[size_t(k)];
+      const Interval c = meet(round_ends ? in_capsule(s.first, d, K, reach_) : beside(s.first, d, K, reach_),
                               Interval{0.0, 1.0});
       if (!c.empty()) cover_.push_back(c);
     }
@@ -143,8 +154,14 @@ class KeptGrid {
   glm::dvec2 lo_;
   double cell_;
   int64_t nx_, ny_;
-  std::vector<Piece> pieces_;
-  std::vector<std::vector<int32_t>> cells_;
+  std::vector<Kept> pieces_;
+  // Each cell's pieces as a list threaded through one array (no allocation per cell):
+  // head_[cell] is its latest entry, −1 when empty.
+  struct Entry {
+    int32_t piece, next;
+  };
+  std::vector<int32_t> head_;
+  std::vector<Entry> entries_;
   std::vector<int32_t> near_;    // scratch
   std::vector<Interval> cover_;  // scratch
 };

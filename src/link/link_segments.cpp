@@ -31,7 +31,10 @@ class Linker {
     vertex_slack_px_ = img_ ? tol::kLinkVertexSlackPx / std::min(img_->scale_x, img_->scale_y) : 0.0;
     overlap_limit_px_ = img_ ? std::min(tol::kLinkOverlapPx, tol::kLinkOverlapIdPx / std::min(img_->scale_x, img_->scale_y))
                              : tol::kLinkOverlapPx;
-    if (!img_) build_end_grid();
+    const double max_rad = radians(opt_.max_angle_deg);
+    tan_max_angle_ = max_rad > 0.0 && max_rad < 0.5 * kPi ? std::tan(max_rad) : 0.0;
+    if (img_) index_features();
+    else build_end_grid();
   }
 
   std::vector<Path> run() {
@@ -72,7 +75,21 @@ class Linker {
   static size_t idx(int32_t s, int e) { return 2 * size_t(s) + size_t(e); }
   glm::dvec2 end(int32_t s, int e) const { return e == 0 ? segs_[size_t(s)].a : segs_[size_t(s)].b; }
 
-  // Candidates near end e of s, each checked with CHECK-MATCH.
+  // The segments of each feature's edge: a range of by_edge_, found once per frame rather
+  // than once per end and pixel.
+  void index_features() {
+    feature_segs_.resize(features_.size());
+    for (size_t k = 0; k < features_.size(); ++k) {
+      const uint32_t edge = features_[k].edge;
+      const auto lo = std::lower_bound(by_edge_.begin(), by_edge_.end(), std::make_pair(edge, int32_t(0)));
+      auto hi = lo;
+      while (hi != by_edge_.end() && hi->first == edge) ++hi;
+      feature_segs_[k] = {uint32_t(lo - by_edge_.begin()), uint32_t(hi - by_edge_.begin())};
+    }
+  }
+
+  // Candidates near end e of s, each checked with CHECK-MATCH: the segments of the feature
+  // edges seen in the window around it, edge by edge in the order of their indices.
   void try_end(int32_t s, int e) {
     if (!img_) return try_end_by_grid(s, e);
     const IdImage& img = *img_;
@@ -82,20 +99,30 @@ class Linker {
     // Dmax = 2 px away that CHECK-MATCH would accept.
     const int half = std::max(opt_.search_px / 2,
                               int(std::ceil(opt_.max_gap_px * std::max(img.scale_x, img.scale_y))));
-    edges_.clear();
-    for (int y = cy - half; y <= cy + half; ++y)
-      for (int x = cx - half; x <= cx + half; ++x) {
-        const uint32_t id = img.at(x, y);
-        if (!img.is_feature(id)) continue;
-        const uint32_t k = img.feature_index(id);
-        if (k < features_.size()) edges_.push_back(features_[k].edge);
+    // The window within the image (the pixels outside it are background).
+    const int x0 = std::max(cx - half, 0), x1 = std::min(cx + half, img.width - 1);
+    const int y0 = std::max(cy - half, 0), y1 = std::min(cy + half, img.height - 1);
+    seen_.clear();  // (edge, feature)
+    const uint32_t first = img.n_faces + 1, n_features = uint32_t(features_.size());
+    for (int y = y0; y <= y1; ++y) {
+      const uint32_t* row = img.ids.data() + size_t(y) * size_t(img.width);
+      uint32_t last = IdImage::kBackground;
+      for (int x = x0; x <= x1; ++x) {
+        const uint32_t id = row[x];
+        if (id == last) continue;  // a line's run of pixels: one look
+        last = id;
+        const uint32_t k = id - first;  // (unsigned: a face or the background wraps past the features)
+        if (k < n_features) seen_.emplace_back(features_[k].edge, k);
       }
-    std::sort(edges_.begin(), edges_.end());
-    edges_.erase(std::unique(edges_.begin(), edges_.end()), edges_.end());
-    for (uint32_t edge : edges_) {
-      auto it = std::lower_bound(by_edge_.begin(), by_edge_.end(), std::make_pair(edge, int32_t(0)));
-      for (; it != by_edge_.end() && it->first == edge; ++it) {
-        const int32_t n = it->second;
+    }
+    std::sort(seen_.begin(), seen_.end());
+    uint32_t previous_edge = 0;
+    for (size_t c = 0; c < seen_.size(); ++c) {
+      const auto [edge, k] = seen_[c];
+      if (c > 0 && edge == previous_edge) continue;
+      previous_edge = edge;
+      for (uint32_t j = feature_segs_[k].first; j < feature_segs_[k].second; ++j) {
+        const int32_t n = by_edge_[j].second;
         if (n == s) continue;
         const int f = glm::length(end(n, 0) - p) <= glm::length(end(n, 1) - p) ? 0 : 1;
         check_match(s, e, n, f);
@@ -239,6 +266,15 @@ class Linker {
     return std::max(q_inside ? glm::dot(p - q, u) / lu : 0.0, p_inside ? glm::dot(p - q, v) / lv : 0.0);
   }
 
+  // Whether the angle between u and v is clearly θmax or more, decided without atan2:
+  // cross > dot · tan θmax, with a relative margin (tol::kLinkTurnMarginRel) far above
+  // atan2's error, so that every pair atan2 puts below θmax passes on to it.
+  bool turns_too_far(glm::dvec2 u, glm::dvec2 v) const {
+    if (!(tan_max_angle_ > 0.0)) return false;  // θmax of 90° or more: atan2 decides
+    const double cross = std::fabs(u.x * v.y - u.y * v.x), dot = glm::dot(u, v);
+    return dot <= 0.0 ? cross > 0.0 || dot < 0.0 : cross > dot * tan_max_angle_ * (1.0 + tol::kLinkTurnMarginRel);
+  }
+
   // Figure 5, for end e of s and end f of n.
   void check_match(int32_t s, int e, int32_t n, int f) {
     if (links_[idx(s, 0)].other.seg == n || links_[idx(s, 1)].other.seg == n) return;
@@ -252,7 +288,9 @@ class Linker {
     // Two visible runs of one edge lie on its one image-space line: their angle is 0 by
     // construction (computing it from the rounded endpoints gives noise of ~1e-6°, which
     // would decide between equally aligned candidates at random).
-    const double theta = S.edge == N.edge && glm::dot(u, v) > 0.0 ? 0.0 : angle_between_deg(u, v);
+    const bool one_line = S.edge == N.edge && glm::dot(u, v) > 0.0;
+    if (!one_line && turns_too_far(u, v)) return;
+    const double theta = one_line ? 0.0 : angle_between_deg(u, v);
     if (theta >= opt_.max_angle_deg) return;
     const glm::dvec2 p = end(s, e), q = end(n, f);
     // Departure (docs/pipeline.md, "Linking"): ends overlapping by at most
@@ -302,9 +340,11 @@ class Linker {
   std::vector<Link> links_;
   std::vector<std::pair<uint32_t, int32_t>> by_edge_;  // (edge, segment), sorted
   std::vector<int32_t> divorced_;
-  std::vector<uint32_t> edges_;  // scratch: candidate edges of one end
+  std::vector<std::pair<uint32_t, uint32_t>> feature_segs_;  // per feature: its segments in by_edge_ [first, last)
+  std::vector<std::pair<uint32_t, uint32_t>> seen_;  // scratch: (edge, feature) seen around one end
   double cell_ = 1.0;            // end grid cell side [output px] (no ID image)
   double vertex_slack_px_ = 0.0;
+  double tan_max_angle_ = 0.0;     // tan θmax, 0 when θmax is not below 90°
   double overlap_limit_px_ = 0.0;  // tol::kLinkOverlapPx, at most tol::kLinkOverlapIdPx [output px]  // tol::kLinkVertexSlackPx in output px (0: no ID image)
   std::vector<std::pair<uint64_t, int32_t>> grid_;  // (cell key, segment), sorted
   std::vector<int32_t> cands_;   // scratch: candidate segments of one end (no ID image)

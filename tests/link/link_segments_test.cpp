@@ -56,6 +56,11 @@ TEST(link_segments, check_match_rejections) {
   const double r45 = 45.01 * kPi / 180.0, r44 = 44.0 * kPi / 180.0;
   EXPECT_EQ(link_segments({seg({0, 0}, {10, 0}, 0), seg({10, 0}, {10 + 10 * std::cos(r45), 10 * std::sin(r45)}, 1)}, g, nullptr, {}).size(), 2u);
   EXPECT_EQ(link_segments({seg({0, 0}, {10, 0}, 0), seg({10, 0}, {10 + 10 * std::cos(r44), 10 * std::sin(r44)}, 1)}, g, nullptr, {}).size(), 1u);
+  // Within 1e-7° of θmax either way: the shortcut that drops far turns before atan2 leaves
+  // the decision to the angle itself.
+  const double below = (45.0 - 1e-7) * kPi / 180.0, above = (45.0 + 1e-7) * kPi / 180.0;
+  EXPECT_EQ(link_segments({seg({0, 0}, {10, 0}, 0), seg({10, 0}, {10 + 10 * std::cos(below), 10 * std::sin(below)}, 1)}, g, nullptr, {}).size(), 1u);
+  EXPECT_EQ(link_segments({seg({0, 0}, {10, 0}, 0), seg({10, 0}, {10 + 10 * std::cos(above), 10 * std::sin(above)}, 1)}, g, nullptr, {}).size(), 2u);
   // n starts 0.7 px behind s's end: the ends overlap too much.
   EXPECT_EQ(link_segments({seg({0, 0}, {10, 0}, 0), seg({9.3, 0.5}, {20, 1}, 1)}, g, nullptr, {}).size(), 2u);
   // 0.4 px behind: linked, both ends moved to their midpoint (9.8, 0.25), no step back.
