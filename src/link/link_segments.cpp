@@ -76,14 +76,15 @@ class Linker {
   glm::dvec2 end(int32_t s, int e) const { return e == 0 ? segs_[size_t(s)].a : segs_[size_t(s)].b; }
 
   // The segments of each feature's edge: a range of by_edge_, found once per frame rather
-  // than once per end and pixel.
+  // than once per end and edge seen around it.
   void index_features() {
     feature_segs_.resize(features_.size());
+    const auto by_edge = [](const std::pair<uint32_t, int32_t>& x, const std::pair<uint32_t, int32_t>& y) {
+      return x.first < y.first;
+    };
     for (size_t k = 0; k < features_.size(); ++k) {
-      const uint32_t edge = features_[k].edge;
-      const auto lo = std::lower_bound(by_edge_.begin(), by_edge_.end(), std::make_pair(edge, int32_t(0)));
-      auto hi = lo;
-      while (hi != by_edge_.end() && hi->first == edge) ++hi;
+      const auto [lo, hi] = std::equal_range(by_edge_.begin(), by_edge_.end(),
+                                             std::make_pair(features_[k].edge, int32_t(0)), by_edge);
       feature_segs_[k] = {uint32_t(lo - by_edge_.begin()), uint32_t(hi - by_edge_.begin())};
     }
   }
@@ -103,7 +104,7 @@ class Linker {
     const int x0 = std::max(cx - half, 0), x1 = std::min(cx + half, img.width - 1);
     const int y0 = std::max(cy - half, 0), y1 = std::min(cy + half, img.height - 1);
     seen_.clear();  // (edge, feature)
-    const uint32_t first = img.n_faces + 1, n_features = uint32_t(features_.size());
+    const uint32_t n_features = uint32_t(features_.size());
     for (int y = y0; y <= y1; ++y) {
       const uint32_t* row = img.ids.data() + size_t(y) * size_t(img.width);
       uint32_t last = IdImage::kBackground;
@@ -111,7 +112,8 @@ class Linker {
         const uint32_t id = row[x];
         if (id == last) continue;  // a line's run of pixels: one look
         last = id;
-        const uint32_t k = id - first;  // (unsigned: a face or the background wraps past the features)
+        if (!img.is_feature(id)) continue;
+        const uint32_t k = img.feature_index(id);
         if (k < n_features) seen_.emplace_back(features_[k].edge, k);
       }
     }
