@@ -59,7 +59,13 @@ add_library(inkline_cli STATIC src/cli/options.cpp src/cli/render_command.cpp sr
   src/cli/diff_command.cpp src/cli/bench_accuracy.cpp src/cli/plan_command.cpp)
 target_link_libraries(inkline_cli PUBLIC inkline_core inkline_export)
 target_compile_definitions(inkline_cli PRIVATE INKLINE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-add_executable(inkline src/cli/main.cpp)
+# The program's allocator (src/cli/memory.cpp: huge pages, freed memory kept), in the program,
+# its tests and benchmarks; not under the sanitizers, whose run-times own malloc and new.
+set(INKLINE_MEMORY_SOURCE)
+if(NOT INKLINE_SANITIZE AND NOT INKLINE_FUZZ)
+  set(INKLINE_MEMORY_SOURCE ${CMAKE_SOURCE_DIR}/src/cli/memory.cpp)
+endif()
+add_executable(inkline src/cli/main.cpp ${INKLINE_MEMORY_SOURCE})
 target_link_libraries(inkline PRIVATE inkline_cli)
 target_compile_definitions(inkline PRIVATE INKLINE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 set_target_properties(inkline PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

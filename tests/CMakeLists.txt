@@ -4,13 +4,15 @@ include(GoogleTest)
 # One test program for the whole tree; its sources mirror src/ and export/.
 file(GLOB_RECURSE INKLINE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER INKLINE_TEST_SOURCES EXCLUDE REGEX "/tests/(bench|fuzz|tools)/")
-add_executable(inkline_tests ${INKLINE_TEST_SOURCES})
+# With the program's allocator (src/cli/memory.cpp), where it has one.
+add_executable(inkline_tests ${INKLINE_TEST_SOURCES} ${INKLINE_MEMORY_SOURCE})
 target_include_directories(inkline_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(inkline_tests PRIVATE inkline_cli GTest::gtest_main
   CGAL::CGAL pugixml::pugixml PkgConfig::CAIRO)
 target_compile_definitions(inkline_tests PRIVATE
   INKLINE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-  INKLINE_BINARY="$<TARGET_FILE:inkline>")
+  INKLINE_BINARY="$<TARGET_FILE:inkline>"
+  INKLINE_PROGRAM_ALLOCATOR=$<BOOL:${INKLINE_MEMORY_SOURCE}>)
 add_dependencies(inkline_tests inkline)
 # Measures on the SVG files of an animation (docs/accuracy.md): dash-crawl, the crawl of a
 # dashed one; hatch-carry, the hatch strokes a hatched one draws again.
@@ -38,7 +40,7 @@ if(INKLINE_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   file(GLOB INKLINE_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
   if(INKLINE_BENCH_SOURCES)
-    add_executable(inkline_bench ${INKLINE_BENCH_SOURCES})
+    add_executable(inkline_bench ${INKLINE_BENCH_SOURCES} ${INKLINE_MEMORY_SOURCE})
     target_include_directories(inkline_bench PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
     target_link_libraries(inkline_bench PRIVATE inkline_core benchmark::benchmark)
     target_compile_definitions(inkline_bench PRIVATE INKLINE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -30,5 +30,9 @@ Chunks split_work(size_t n, size_t min_items);
 /// them), and returns when all have run. An exception thrown by a body is rethrown here (the
 /// lowest chunk's, after every started chunk has finished).
 void run_chunks(const Chunks& c, const std::function<void(size_t chunk)>& body);
+/// The same on up to `threads` threads (the caller's among them) instead of thread_count().
+/// The helper threads are kept from one call to the next (no thread is started per call); a
+/// call made while another is running (from a body, or another thread) runs on its caller.
+void run_chunks(const Chunks& c, int threads, const std::function<void(size_t chunk)>& body);
 
 }  // namespace inkline

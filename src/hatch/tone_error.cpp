@@ -59,30 +59,45 @@ std::vector<float> gaussian_blur(const std::vector<float>& img, int width, int h
   const int r = int(std::ceil(3.0 * sigma));
   std::vector<double> k(size_t(2 * r + 1));
   for (int i = -r; i <= r; ++i) k[size_t(i + r)] = std::exp(-0.5 * i * i / (sigma * sigma));
+  // The weights inside the image at each column and each row (the same for every line).
+  auto kept_weights = [&](int n) {
+    std::vector<double> ws(size_t(n), 0.0);
+    for (int x = 0; x < n; ++x)
+      for (int i = std::max(-r, -x); i <= std::min(r, n - 1 - x); ++i) ws[size_t(x)] += k[size_t(i + r)];
+    return ws;
+  };
+  const std::vector<double> ws_x = kept_weights(width), ws_y = kept_weights(height);
+  const size_t W = size_t(width);
   std::vector<float> tmp(img.size()), out(img.size());
-  // Rows, then columns; every pixel on its own, so bands of rows run on the threads.
+  // Rows, then columns; every pixel on its own, so bands of rows run on the threads. Each
+  // pixel's sum runs over the taps in order, a tap at a time for a whole line (so that the
+  // compiler vectorizes along the line): the same sums, term for term, as pixel by pixel.
   const Chunks bands = split_work(size_t(height), kMinRowsPerBand);
   run_chunks(bands, [&](size_t band) {
-    for (int y = int(bands.begin(band)); y < int(bands.end(band)); ++y)
-      for (int x = 0; x < width; ++x) {
-        double s = 0.0, ws = 0.0;
-        for (int i = std::max(-r, -x); i <= std::min(r, width - 1 - x); ++i) {
-          s += k[size_t(i + r)] * img[size_t(y) * size_t(width) + size_t(x + i)];
-          ws += k[size_t(i + r)];
-        }
-        tmp[size_t(y) * size_t(width) + size_t(x)] = float(s / ws);
+    std::vector<double> s(W);
+    for (size_t y = bands.begin(band); y < bands.end(band); ++y) {
+      const float* line = img.data() + y * W;
+      std::fill(s.begin(), s.end(), 0.0);
+      for (int i = -r; i <= r; ++i) {  // pixel x takes line[x + i] where that is inside
+        const double w = k[size_t(i + r)];
+        const int x0 = std::max(0, -i), x1 = std::min(width, width - i);
+        for (int x = x0; x < x1; ++x) s[size_t(x)] += w * line[x + i];
       }
+      for (size_t x = 0; x < W; ++x) tmp[y * W + x] = float(s[x] / ws_x[x]);
+    }
   });
   run_chunks(bands, [&](size_t band) {
-    for (int y = int(bands.begin(band)); y < int(bands.end(band)); ++y)
-      for (int x = 0; x < width; ++x) {
-        double s = 0.0, ws = 0.0;
-        for (int i = std::max(-r, -y); i <= std::min(r, height - 1 - y); ++i) {
-          s += k[size_t(i + r)] * tmp[size_t(y + i) * size_t(width) + size_t(x)];
-          ws += k[size_t(i + r)];
-        }
-        out[size_t(y) * size_t(width) + size_t(x)] = float(s / ws);
+    std::vector<double> s(W);
+    for (size_t y = bands.begin(band); y < bands.end(band); ++y) {
+      std::fill(s.begin(), s.end(), 0.0);
+      const int yi = int(y);
+      for (int i = std::max(-r, -yi); i <= std::min(r, height - 1 - yi); ++i) {
+        const double w = k[size_t(i + r)];
+        const float* line = tmp.data() + size_t(yi + i) * W;
+        for (size_t x = 0; x < W; ++x) s[x] += w * line[x];
       }
+      for (size_t x = 0; x < W; ++x) out[y * W + x] = float(s[x] / ws_y[y]);
+    }
   });
   return out;
 }

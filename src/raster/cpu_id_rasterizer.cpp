@@ -3,8 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <string>
-#include <system_error>
-#include <thread>
+#include <functional>
 #include <utility>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -40,32 +39,13 @@ void bin(const std::vector<std::vector<Primitive>>& lists, int band_rows, int n_
       for (int b = p.row0 / band_rows; b <= p.row1 / band_rows; ++b) bins.items[bins.fill[size_t(b)]++] = &p;
 }
 
-// Runs work(0 .. n - 1), work(0) on this thread, the others on threads of their own (on
-// this one too when no thread can be made); returns when all are done.
-template <class Work>
-void run_on_threads(int n, const Work& work) {
-  std::vector<std::thread> helpers;
-  int started = 1;
-  for (; started < n; ++started) {
-    try {
-      helpers.emplace_back(work, started);
-    } catch (const std::system_error&) {
-      break;
-    }
-  }
-  for (int t = started; t < n; ++t) work(t);
-  work(0);
-  for (std::thread& h : helpers) h.join();
-}
-
-// Runs chunk(c) for c in [0, n_chunks) on n threads, each taking the next chunk left, so a
-// thread that starts late (a loaded machine) finds less to do instead of being waited for.
-template <class Chunk>
-void run_chunks(int n_threads, size_t n_chunks, const Chunk& chunk) {
-  std::atomic<size_t> next{0};
-  run_on_threads(std::clamp(n_threads, 1, int(std::max<size_t>(1, n_chunks))), [&](int) {
-    for (size_t c; (c = next.fetch_add(1)) < n_chunks;) chunk(c);
-  });
+// Runs chunk(c) for c in [0, n_chunks) on up to n_threads threads, each taking the next chunk
+// left, so a thread that starts late (a loaded machine) finds less to do instead of being
+// waited for.
+void run_chunks(int n_threads, size_t n_chunks, const std::function<void(size_t)>& chunk) {
+  Chunks c;
+  c.items = c.count = n_chunks;
+  inkline::run_chunks(c, n_threads, chunk);
 }
 
 constexpr size_t kSetupChunk = 4096;  // vertices or faces a thread sets up at a time
@@ -217,9 +197,22 @@ IdImage CpuIdRasterizer::render(const Camera& cam, const std::vector<FeatureEdge
   };
   // Marks in `shown` the features that own a pixel of ids [begin, end).
   const uint32_t first_feature = img.n_faces + 1, n_features = uint32_t(features.size());
+  // Most pixels are faces or background, so a block of them is first tested whole (a test
+  // the compiler vectorizes) and only a block holding a feature is read pixel by pixel.
   auto mark_shown = [&](const uint32_t* begin, const uint32_t* end, uint8_t* shown) {
-    for (const uint32_t* id = begin; id != end; ++id)
-      if (*id - first_feature < n_features) shown[*id - first_feature] = 1;  // (faces, 0 wrap)
+    constexpr ptrdiff_t kBlock = 64;
+    auto is_feature = [&](uint32_t id) { return id - first_feature < n_features; };  // (faces, 0 wrap)
+    auto mark = [&](const uint32_t* from, const uint32_t* to) {
+      for (const uint32_t* id = from; id != to; ++id)
+        if (is_feature(*id)) shown[*id - first_feature] = 1;
+    };
+    const uint32_t* id = begin;
+    for (; end - id >= kBlock; id += kBlock) {
+      uint32_t any = 0;
+      for (ptrdiff_t k = 0; k < kBlock; ++k) any |= uint32_t(is_feature(id[k]));
+      if (any) mark(id, id + kBlock);
+    }
+    mark(id, end);
   };
 
   if (one_band) {  // each face set up and drawn at once: no list of set-up triangles kept
@@ -259,7 +252,7 @@ IdImage CpuIdRasterizer::render(const Camera& cam, const std::vector<FeatureEdge
   // Each thread marks the features its bands show while their pixels are in its cache.
   std::vector<std::vector<uint8_t>> shown(size_t(n_threads), std::vector<uint8_t>(features.size(), 0));
   std::atomic<int> next_band{0};
-  run_on_threads(n_threads, [&](int thread) {  // whole bands, each alone: any order gives the same image
+  run_chunks(n_threads, size_t(n_threads), [&](size_t thread) {  // whole bands, each alone: any order gives the same image
     float* depth = m.depth[size_t(thread)].data();
     uint8_t* mark = shown[size_t(thread)].data();
     for (int b; (b = next_band.fetch_add(1)) < n_bands;) {

@@ -1,9 +1,15 @@
 // run_chunks: every item once, chunks joined in order whatever the thread count, errors
-// carried back to the caller.
+// carried back to the caller; the helper threads kept between calls.
 #include <gtest/gtest.h>
+#include <sys/syscall.h>
+#include <unistd.h>
 
+#include <chrono>
+#include <mutex>
 #include <numeric>
+#include <set>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 #include "core/parallel.h"
@@ -78,4 +84,51 @@ TEST(parallel, zero_means_one_thread_per_core) {
   EXPECT_GE(thread_count(), 1);
   set_thread_count(3);
   EXPECT_EQ(thread_count(), 3);
+}
+
+TEST(parallel, helper_threads_are_kept_from_one_call_to_the_next) {
+  ThreadCount t(2);
+  const Chunks c = split_work(100000, 100);
+  ASSERT_GT(c.count, 1u);
+  std::mutex m;
+  std::set<pid_t> threads;  // kernel thread ids, not reused while the process runs
+  for (int call = 0; call < 50; ++call)
+    run_chunks(c, [&](size_t) {
+      std::this_thread::sleep_for(std::chrono::microseconds(20));  // long enough for a helper to join
+      std::lock_guard<std::mutex> lock(m);
+      threads.insert(pid_t(syscall(SYS_gettid)));
+    });
+  // The helpers are the pool's: at most one for each thread that any call of this program has
+  // asked for (up to 8, above), where a thread started per call would make about 50.
+  EXPECT_GE(threads.size(), 2u) << "a helper took part";
+  EXPECT_LE(threads.size(), 8u) << "a thread started per call";
+}
+
+TEST(parallel, a_call_from_a_body_or_another_thread_runs_every_chunk) {
+  ThreadCount t(3);
+  const Chunks outer = split_work(64, 1), inner = split_work(1000, 10);
+  std::vector<std::vector<size_t>> sums(outer.count);
+  run_chunks(outer, [&](size_t i) {  // nested: the inner calls run on their caller
+    std::vector<size_t> seen(inner.count, 0);
+    run_chunks(inner, [&](size_t j) { seen[j] += j + 1; });
+    sums[i] = seen;
+  });
+  for (const std::vector<size_t>& seen : sums)
+    for (size_t j = 0; j < inner.count; ++j) ASSERT_EQ(seen[j], j + 1);
+  // Two threads calling at once: one gets the pool, the other runs its chunks itself.
+  std::vector<size_t> a = visit_all(50000, 10), b;
+  std::thread other([&] { b = visit_all(50000, 10); });
+  const std::vector<size_t> here = visit_all(50000, 10);
+  other.join();
+  EXPECT_EQ(here, a);
+  EXPECT_EQ(b, a);
+}
+
+TEST(parallel, an_explicit_thread_count_may_exceed_the_default) {
+  ThreadCount t(1);
+  Chunks c;
+  c.items = c.count = 6;
+  std::vector<int> ran(6, 0);
+  run_chunks(c, 3, [&](size_t i) { ++ran[i]; });
+  EXPECT_EQ(ran, std::vector<int>(6, 1));
 }

@@ -263,7 +263,9 @@ TEST(stylize_path, stretching_dashes_are_each_their_own_path_at_their_phase) {
     // Each dash centred on a multiple of 16 of phase, i.e. of 40/3 px here (the end ones cut).
     const double mid = (st.points.back().x + st.points.front().x) * 0.5;
     const double k = mid / (40.0 / 3.0);
-    if (len > 6.0) EXPECT_NEAR(k, std::round(k), 1e-9);
+    if (len > 6.0) {
+      EXPECT_NEAR(k, std::round(k), 1e-9);
+    }
   }
 }
 
