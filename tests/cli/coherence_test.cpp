@@ -74,6 +74,7 @@ TEST(dash_crawl, jump_causes_tell_why_each_dash_jumped) {
   EXPECT_EQ(c.pattern_at_end, 1u);
   EXPECT_EQ(c.end_crossed, 1u);
   EXPECT_EQ(c.line_moved, 2u);
+  EXPECT_EQ(c.no_line, 2u);  // the line of its own
   EXPECT_DOUBLE_EQ(test::jumped_share(test::dash_centres(a), test::dash_centres(b), 2.0), 6.0 / 8.0);
 }
 

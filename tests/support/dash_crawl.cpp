@@ -173,6 +173,7 @@ JumpCauses jump_causes(const std::string& before_svg, const std::string& next_sv
       }
     if (!near || best > radius_px) {
       ++out.line_moved;
+      ++out.no_line;
     } else if (!near->dash.empty() && to_dash_centre(near->dash, best_s + near->offset) <= radius_px) {
       // In phase here: the centre was off the path's end, or the line's own move added to
       // the centre's along it took it past radius_px.

@@ -34,6 +34,8 @@ struct JumpCauses {
   size_t jumped = 0;
   size_t line_moved = 0;      // no line of frame k within radius_px (it moved, or is new), or one
                               // in phase whose move across added to the dash's along it is more
+  size_t no_line = 0;         // of line_moved: no line of frame k within radius_px at all (a floor
+                              // that no phase can lower)
   size_t end_crossed = 0;     // the nearest line of frame k, nearest at its path's end, held a dash
                               // centre here in its pattern, beyond that end: the end moved past it
   size_t pattern_at_end = 0;  // its pattern put no dash here, and this dash lies within P/4 of

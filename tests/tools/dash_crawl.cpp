@@ -34,10 +34,10 @@ int main(int argc, char** argv) {
       if (causes) {
         const inkline::test::JumpCauses c = inkline::test::jump_causes(argv[i - 1], argv[i], period / 8.0);
         const double n = c.dashes > 0 ? double(c.dashes) : 1.0;
-        std::printf("\tline moved %.4f\tend crossed %.4f\tpattern at end %.4f\tpattern inside %.4f",
-                    double(c.line_moved) / n, double(c.end_crossed) / n, double(c.pattern_at_end) / n,
-                    double(c.pattern_inside) / n);
-        all.dashes += c.dashes, all.jumped += c.jumped, all.line_moved += c.line_moved;
+        std::printf("\tline moved %.4f (no line %.4f)\tend crossed %.4f\tpattern at end %.4f\tpattern inside %.4f",
+                    double(c.line_moved) / n, double(c.no_line) / n, double(c.end_crossed) / n,
+                    double(c.pattern_at_end) / n, double(c.pattern_inside) / n);
+        all.dashes += c.dashes, all.jumped += c.jumped, all.line_moved += c.line_moved, all.no_line += c.no_line;
         all.end_crossed += c.end_crossed, all.pattern_at_end += c.pattern_at_end;
         all.pattern_inside += c.pattern_inside;
       }
@@ -48,10 +48,10 @@ int main(int argc, char** argv) {
     inkline::test::print_pair_summary(shares);
     if (causes && all.dashes > 0) {
       const double n = double(all.dashes);
-      std::printf("causes, of all %zu dashes\tjumped %.4f\tline moved %.4f\tend crossed %.4f\tpattern at end %.4f"
-                  "\tpattern inside %.4f\n",
-                  all.dashes, double(all.jumped) / n, double(all.line_moved) / n, double(all.end_crossed) / n,
-                  double(all.pattern_at_end) / n, double(all.pattern_inside) / n);
+      std::printf("causes, of all %zu dashes\tjumped %.4f\tline moved %.4f (no line %.4f)\tend crossed %.4f"
+                  "\tpattern at end %.4f\tpattern inside %.4f\n",
+                  all.dashes, double(all.jumped) / n, double(all.line_moved) / n, double(all.no_line) / n,
+                  double(all.end_crossed) / n, double(all.pattern_at_end) / n, double(all.pattern_inside) / n);
     }
     return 0;
   } catch (const std::exception& e) {
