@@ -29,21 +29,14 @@ HatchFrame hatch_frame(SceneRenderers& renderers, const MeshGeometry& g, const C
     out.ms.emplace_back("hatch_carry", t.ms());
   }
   t.restart();
-  HatchPlacement placed = place_strokes(tone, direction, sil, opt, coherent ? &moved.strokes : nullptr);
+  HatchPlacement placed =
+      place_strokes(tone, direction, sil, opt, coherent ? &moved.strokes : nullptr, coherent && previous->empty());
   out.carry = placed.carry;
   out.carry.off_surface += moved.dropped.off_surface;
   out.carry.hidden = moved.dropped.hidden;
   out.carry.lifetime = moved.dropped.lifetime;
   out.new_strokes = placed.strokes.size() - placed.carry.kept;
-  if (coherent) {  // the new strokes: anchored, born with a lifetime, fading in
-    anchor_strokes(placed.strokes, g, cam, direction);
-    for (size_t i = placed.carry.kept; i < placed.strokes.size(); ++i) {
-      HatchStroke& s = placed.strokes[i];
-      s.frames_left = stroke_lifetime(s.seed, opt);
-      s.age = previous->empty() ? opt.fade_frames : 0;  // a first frame's strokes are grown
-    }
-    for (HatchStroke& s : placed.strokes) s.fade = stroke_fade(s.age, s.frames_left, opt.fade_frames);
-  }
+  if (coherent) anchor_strokes(placed.strokes, g, cam, direction);  // the new ones (lifetimes set by placement)
   out.ms.emplace_back("hatch_place", t.ms());
   t.restart();
   out.layer = final_strokes(placed.strokes, sil, tone, opt);

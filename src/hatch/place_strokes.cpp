@@ -7,6 +7,7 @@
 #include "core/errors.h"
 #include "core/random.h"
 #include "core/tolerances.h"
+#include "hatch/carry_strokes.h"
 #include "hatch/tone_error.h"
 
 namespace inkline {
@@ -137,9 +138,9 @@ class Placer {
     return s;
   }
 
-  // Subtracts the blurred stroke from the difference image, lowers the priority near it and
-  // draws it on the render image.
-  void accept(const HatchStroke& s) {
+  // Subtracts the blurred stroke, ink_share of its ink (the share it is drawn with), from the
+  // difference image, lowers the priority near it and draws it on the render image.
+  void accept(const HatchStroke& s, double ink_share = 1.0) {
     const glm::dvec2 a = s.a(), b = s.b();
     // Render image: the quadratic Bézier through the ends and the path's middle point, drawn
     // with the pen (white fraction left per pixel). The ink it really adds, where it overlaps
@@ -161,7 +162,7 @@ class Placer {
       cover_[i] = 0.0f;
     }
     touched_.clear();
-    const double w = s.blur_half_width, peak = s.blur_peak * (nominal > 0.0 ? added / nominal : 1.0);
+    const double w = s.blur_half_width, peak = ink_share * s.blur_peak * (nominal > 0.0 ? added / nominal : 1.0);
     const double len = glm::length(b - a);
     const glm::dvec2 u = len > 0 ? (b - a) / len : glm::dvec2(1, 0), n(-u.y, u.x);
     // The path as an offset v(t) from the chord, t along it, kept monotonic in t.
@@ -300,7 +301,7 @@ uint64_t hatch_seed(int x, int y) {
 
 HatchPlacement place_strokes(const ToneImage& tone, const DirectionImage& direction,
                              const SilhouetteImage& lines, const HatchOptions& opt,
-                             const std::vector<HatchStroke>* previous) {
+                             const std::vector<HatchStroke>* previous, bool first_frame) {
   if (direction.width != tone.width || direction.height != tone.height ||
       lines.width != tone.width || lines.height != tone.height)
     throw InternalError("inkline: hatching images differ in size");
@@ -308,6 +309,12 @@ HatchPlacement place_strokes(const ToneImage& tone, const DirectionImage& direct
   std::vector<HatchStroke> strokes;
   size_t rejected = 0;
   CarryCounts carry;
+  // The share of its ink a stroke of a sequence is drawn with: its tone value (§4), unless
+  // fading is off.
+  auto ink_share = [&](HatchStroke& s) {
+    s.fade = stroke_fade(s.age, s.frames_left, opt.fade_frames);
+    return opt.fade == HatchFade::Off ? 1.0 : s.fade;
+  };
 
   // Strokes of the previous frame first, at their (moved) centres (§4 ii–v).
   if (previous) {
@@ -341,7 +348,7 @@ HatchPlacement place_strokes(const ToneImage& tone, const DirectionImage& direct
       s.bary = old.bary;
       s.age = old.age;
       s.frames_left = old.frames_left;
-      placer.accept(s);
+      placer.accept(s, ink_share(s));
       strokes.push_back(std::move(s));
       ++carry.kept;
     }
@@ -356,7 +363,13 @@ HatchPlacement place_strokes(const ToneImage& tone, const DirectionImage& direct
       ++rejected;  // too short: images unchanged
       continue;
     }
-    placer.accept(s);
+    if (previous) {  // born now (§4), or drawn in full in a sequence's first frame
+      s.frames_left = stroke_lifetime(s.seed, opt);
+      s.age = first_frame ? opt.fade_frames : 0;
+      placer.accept(s, ink_share(s));
+    } else {
+      placer.accept(s);
+    }
     strokes.push_back(std::move(s));
   }
   return placer.finish(std::move(strokes), rejected, carry);

@@ -79,10 +79,15 @@ uint64_t hatch_seed(int x, int y);
 /// with the object (move_strokes); each is tried first, in order, at its centre (not snapped
 /// to the pixel) and kept, with its seed, surface anchor and lifetime, unless it falls near a
 /// placed stroke, off the object or on a line, fails the overdraw check, or its length changes
-/// by more than opt.max_length_change of the last frame's. All three images must have the
-/// same size.
+/// by more than opt.max_length_change of the last frame's. With previous, each stroke placed
+/// also gets its lifetime and the paper's tone value (`fade`, stroke_fade): a carried one from
+/// its age and lifetime, a new one is born (age 0, its lifetime from its seed), or drawn in
+/// full when first_frame (a sequence's first frame: nothing to fade in from). Placement
+/// credits each stroke with the share of its ink that its tone value leaves it (all of it
+/// under opt.fade Off), so that strokes drawn thinner or lighter as they are born or die do not
+/// leave the frame lighter than its tone. All three images must have the same size.
 HatchPlacement place_strokes(const ToneImage& tone, const DirectionImage& direction,
                              const SilhouetteImage& lines, const HatchOptions& opt,
-                             const std::vector<HatchStroke>* previous = nullptr);
+                             const std::vector<HatchStroke>* previous = nullptr, bool first_frame = false);
 
 }  // namespace inkline

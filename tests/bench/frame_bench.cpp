@@ -3,7 +3,7 @@
 // Stages are timed separately (detect, ID image, visible segments) and as the whole frame;
 // the ID image both with OpenGL (id_image) and with the CPU rasterizer (cpu_id_image), at
 // 512² to 8192² (docs/performance.md, "ID images without OpenGL: the CPU rasterizer"):
-//   build/release/tests/inkline_bench --benchmark_filter='id_image' --benchmark_repetitions=5 \
+//   build/release/tests/inkline_bench --benchmark_filter='id_image' --benchmark_repetitions=5
 //     --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
@@ -40,7 +40,7 @@ Fixture* load(const std::string& name, int size) {
   s.meshes.push_back(fitted_mesh(file));
   s.camera_given = true;
   s.camera.width = s.camera.height = size;
-  auto* f = new Fixture{prepare_scene(s), nullptr};
+  auto* f = new Fixture{prepare_scene(s), nullptr, nullptr, nullptr};
   RendererNeeds gl;
   gl.id_image = true;
   gl.id_raster = IdRaster::Gl;

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/math.h"
+#include "hatch/carry_strokes.h"
 #include "hatch/final_strokes.h"
 #include "hatch/place_strokes.h"
 #include "hatch/tone_error.h"
@@ -230,6 +231,40 @@ TEST(tone_error, blur_and_ink_are_exact_on_simple_cases) {
   // The blur keeps a constant image constant (weights renormalized at the border).
   const std::vector<float> flat = gaussian_blur(std::vector<float>(200, 77.0f), 20, 10, 2.0);
   for (float v : flat) EXPECT_NEAR(v, 77.0f, 1e-3);
+}
+
+}  // namespace
+}  // namespace inkline
+
+namespace inkline {
+namespace {
+
+// A sequence's strokes carry the paper's tone value: a new one is born (age 0, half drawn at
+// fade_frames 1) except in the first frame, and placement credits it with the ink it is drawn
+// with, so a frame of newborn strokes places more of them than one drawn in full; with
+// fading off, all are credited in full.
+TEST(place_strokes, strokes_born_fading_are_credited_with_the_ink_they_draw) {
+  Images im = make(120, 100, [](int, int) { return 150; }, [](int, int) { return true; }, 25.0f);
+  const std::vector<HatchStroke> none;
+  HatchOptions opt;
+  const HatchPlacement first = place_strokes(im.tone, im.dir, im.lines, opt, &none, true);
+  const HatchPlacement born = place_strokes(im.tone, im.dir, im.lines, opt, &none, false);
+  ASSERT_GT(first.strokes.size(), 50u);
+  for (const HatchStroke& s : first.strokes) {
+    EXPECT_EQ(s.age, opt.fade_frames);
+    EXPECT_EQ(s.frames_left, stroke_lifetime(s.seed, opt));
+    EXPECT_EQ(s.fade, 1.0);
+  }
+  for (const HatchStroke& s : born.strokes) {
+    EXPECT_EQ(s.age, 0);
+    EXPECT_EQ(s.fade, 0.5);
+  }
+  EXPECT_GT(double(born.strokes.size()), 1.3 * double(first.strokes.size())) << "half the ink each: more strokes";
+  // The drawn picture keeps the tone: placement's own error no worse than the first frame's.
+  EXPECT_LT(born.tone_error, first.tone_error + 5.0);
+  opt.fade = HatchFade::Off;
+  const HatchPlacement off = place_strokes(im.tone, im.dir, im.lines, opt, &none, false);
+  EXPECT_EQ(off.strokes.size(), first.strokes.size()) << "credited in full when nothing fades";
 }
 
 }  // namespace
