@@ -333,6 +333,7 @@ int render_command(const RenderArgs& args) {
   check_scene_outputs(scene, args);
   remove_stale_temporaries(targets_of(scene, args));
   FrameOptions opt = frame_options(scene);
+  opt.hatch.measure_tone_error = !args.stats_path.empty();  // a --stats figure only
   if (scene.accuracy_px > 0.0 && opt.link.mode == LinkMode::Particles)
     throw InputError(scene.source, "'--accuracy' chooses the visibility, and '--linking particles' needs "
                                    "'--visibility id': give one of them");

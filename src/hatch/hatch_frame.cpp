@@ -41,9 +41,11 @@ HatchFrame hatch_frame(SceneRenderers& renderers, const MeshGeometry& g, const C
   t.restart();
   out.layer = final_strokes(placed.strokes, sil, tone, opt);
   out.ms.emplace_back("hatch_final", t.ms());
-  t.restart();
-  out.tone_error = compare_tone(out.layer.strokes, tone).error;
-  out.ms.emplace_back("hatch_tone_error", t.ms());
+  if (opt.measure_tone_error) {
+    t.restart();
+    out.tone_error = compare_tone(out.layer.strokes, tone).error;
+    out.ms.emplace_back("hatch_tone_error", t.ms());
+  }
   out.strokes = std::move(placed.strokes);
   return out;
 }

@@ -1,6 +1,7 @@
 #pragma once
 // Hatching of one frame (pen-and-ink paper §3): tone, direction and silhouette images, then
 // tone-matched placement and the final Bézier strokes.
+#include <optional>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -20,12 +21,12 @@ struct HatchFrame {
   std::vector<HatchStroke> strokes;  // the strokes list (for the next frame's FrameState)
   /// The layer's strokes rasterized as drawn and the tone image, both blurred by the fixed
   /// Gaussian of tol::kToneErrorBlurSigmaPx: mean absolute difference over object pixels
-  /// [0–255] (compare_tone, hatch/tone_error.h).
-  double tone_error = 0.0;
+  /// [0–255] (compare_tone, hatch/tone_error.h). None unless opt.measure_tone_error.
+  std::optional<double> tone_error;
   CarryCounts carry;                 // what became of the previous frame's strokes (coherent frames)
   size_t new_strokes = 0;            // strokes placed anew
   /// ms of tone_image, direction_image, silhouette_image, (hatch_carry,) hatch_place,
-  /// hatch_final and hatch_tone_error, in that order.
+  /// hatch_final and (hatch_tone_error), in that order.
   StageTimes ms;
 };
 

@@ -67,10 +67,11 @@ struct HatchOptions {
   // paper gives no numbers: a stroke lives at least min_lifetime frames, plus up to
   // lifetime_spread more drawn from its seed, so that few strokes die in one frame (with
   // 24 + [0, 24): about 3 % a frame) and the tone is renewed over about two seconds at 24
-  // frames/s; it fades in over its first fade_frames frames and out over its last. A fading
-  // stroke lays down less ink than placement credited it with: on the triceratops turntable
-  // (docs/accuracy.md, "Hatching across frames") 1 frame raises the tone error 6 % over
-  // placing every frame anew, 2 frames 15 %, 3 frames 23 %; so 1 (half width, born and dying).
+  // frames/s; it fades in over its first fade_frames frames and out over its last, and
+  // placement credits it with the ink it is drawn with. On the triceratops turntable
+  // (docs/accuracy.md, "Hatching across frames") 1 frame raises the tone error 2 % over placing
+  // every frame anew, 2 frames 7 %, 3 frames 12 % (before the crediting: 5, 13, 21 %); so 1
+  // (half width, born and dying).
   int min_lifetime = 24;                // [frames]
   int lifetime_spread = 24;             // [frames]
   int fade_frames = 1;                  // [frames], 0: no fading
@@ -92,6 +93,9 @@ struct HatchOptions {
   /// turns away, it goes; 0.5 kept 1 % more strokes on the triceratops turntable but left a
   /// sphere under a turning light 14 % darker than its tone error placed anew, against 5 %).
   double carry_tone_share = 1.0;        // [1]
+  /// Whether hatch_frame measures the tone error (compare_tone, about 5 ms a 640×480 frame):
+  /// a figure of --stats only, so the program leaves it out when no stats file is written.
+  bool measure_tone_error = true;
 };
 
 }  // namespace inkline

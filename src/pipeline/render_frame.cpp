@@ -210,7 +210,7 @@ FrameResult render_frame(const MeshGeometry& g, const Camera& cam, const FrameOp
     st.add_ms(h.ms);
     st.add_ms("hatch", t.ms());
     st.add_count("hatch_strokes", double(h.strokes.size()));
-    st.add_count("tone_error", h.tone_error);
+    if (h.tone_error) st.add_count("tone_error", *h.tone_error);
     if (coherent) add_hatch_counts(st, h);
     out.frame.add_layer(std::move(h.layer));
     if (coherent) out.state.hatch = std::move(h.strokes);

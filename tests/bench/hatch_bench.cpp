@@ -70,7 +70,7 @@ void hatch(benchmark::State& state, const std::string& part) {
     if (part == "all") {
       HatchFrame h = hatch_frame(r, f->scene.geometry, cam, light, lines, opt);
       strokes = double(h.strokes.size());
-      error = h.tone_error;
+      error = h.tone_error.value_or(0.0);
       benchmark::DoNotOptimize(h);
     } else if (part == "images") {
       benchmark::DoNotOptimize(r.tone().render(cam, light));

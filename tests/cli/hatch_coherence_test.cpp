@@ -150,3 +150,19 @@ TEST(hatch_coherence, born_and_dying_strokes_are_drawn_thinner_or_lighter) {
   EXPECT_EQ(plain.find("stroke-width:0.5;"), std::string::npos);
   EXPECT_EQ(plain.find("stroke-opacity:0.5;"), std::string::npos);
 }
+
+// The tone error is a --stats figure: measured when a stats file is written, left out
+// otherwise, and the drawing the same either way.
+TEST(hatch_coherence, the_tone_error_is_measured_only_for_stats_and_changes_nothing) {
+  if (!fs::exists(kTriceratops)) GTEST_SKIP() << "run samples/fetch-meshes.sh";
+  const std::string dir = test::fresh_dir("hatch-coherence-tone-stats");
+  const std::string cmd = "render " + kTriceratops + kCamera + " --size 320x240 --turntable 8 --frames 1-3";
+  ASSERT_EQ(run_inkline(cmd + " -o plain-####.svg", dir).code, 0);
+  ASSERT_EQ(run_inkline(cmd + " -o stats-####.svg --stats s.json", dir).code, 0);
+  for (int k = 1; k <= 3; ++k)
+    EXPECT_EQ(test::slurp(test::frame_file(dir, "plain-", k)), test::slurp(test::frame_file(dir, "stats-", k))) << "frame " << k;
+  const std::vector<double> tone = counts(dir + "/s.json", "tone_error");
+  ASSERT_EQ(tone.size(), 3u);
+  for (double e : tone) EXPECT_GT(e, 0.0);
+  EXPECT_NE(test::slurp(dir + "/s.json").find("\"hatch_tone_error\""), std::string::npos);
+}
