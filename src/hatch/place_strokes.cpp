@@ -178,8 +178,9 @@ class Placer {
     const int x0 = std::max(0, int(std::floor(lo.x - w))), x1 = std::min(w_ - 1, int(std::floor(hi.x + w)));
     const int y0 = std::max(0, int(std::floor(lo.y - w))), y1 = std::min(h_ - 1, int(std::floor(hi.y + w)));
     // Lower priority near the stroke: within near_fraction of the spacing at which parallel
-    // strokes match the centre's darkness (not of the profile, which is wider where dark).
-    const double spacing = std::min(stroke_ink(opt_) / std::max(255.0 - s.tone, 1.0), w);
+    // strokes of its ink match the centre's darkness (not of the profile, which is wider where
+    // dark; a stroke drawn at half its ink, half that spacing).
+    const double spacing = std::min(ink_share * stroke_ink(opt_) / std::max(255.0 - s.tone, 1.0), w);
     const double near = opt_.near_fraction * spacing;
     for (int y = y0; y <= y1; ++y)
       for (int x = x0; x <= x1; ++x) {

@@ -69,9 +69,9 @@ struct HatchOptions {
   // 24 + [0, 24): about 3 % a frame) and the tone is renewed over about two seconds at 24
   // frames/s; it fades in over its first fade_frames frames and out over its last, and
   // placement credits it with the ink it is drawn with. On the triceratops turntable
-  // (docs/accuracy.md, "Hatching across frames") 1 frame raises the tone error 2 % over placing
-  // every frame anew, 2 frames 7 %, 3 frames 12 % (before the crediting: 5, 13, 21 %); so 1
-  // (half width, born and dying).
+  // (docs/accuracy.md, "Hatching across frames") 1 frame raises the tone error 0.5 % over
+  // placing every frame anew, 2 frames 3 %, 3 frames 5 % (before the crediting: 5, 13, 21 %);
+  // 1 (half width, born and dying) fades least visibly and carries most.
   int min_lifetime = 24;                // [frames]
   int lifetime_spread = 24;             // [frames]
   int fade_frames = 1;                  // [frames], 0: no fading
