@@ -310,12 +310,9 @@ HatchPlacement place_strokes(const ToneImage& tone, const DirectionImage& direct
   std::vector<HatchStroke> strokes;
   size_t rejected = 0;
   CarryCounts carry;
-  // The share of its ink a stroke of a sequence is drawn with: its tone value (§4), unless
-  // fading is off.
-  auto ink_share = [&](HatchStroke& s) {
-    s.fade = stroke_fade(s.age, s.frames_left, opt.fade_frames);
-    return opt.fade == HatchFade::Off ? 1.0 : s.fade;
-  };
+  // A stroke of a sequence is drawn with its tone value (§4, `fade`) of its ink, unless fading
+  // is off; placement credits it with that share.
+  auto drawn_share = [&](const HatchStroke& s) { return opt.fade == HatchFade::Off ? 1.0 : s.fade; };
 
   // Strokes of the previous frame first, at their (moved) centres (§4 ii–v).
   if (previous) {
@@ -349,7 +346,8 @@ HatchPlacement place_strokes(const ToneImage& tone, const DirectionImage& direct
       s.bary = old.bary;
       s.age = old.age;
       s.frames_left = old.frames_left;
-      placer.accept(s, ink_share(s));
+      s.fade = stroke_fade(s.age, s.frames_left, opt.fade_frames);
+      placer.accept(s, drawn_share(s));
       strokes.push_back(std::move(s));
       ++carry.kept;
     }
@@ -367,10 +365,9 @@ HatchPlacement place_strokes(const ToneImage& tone, const DirectionImage& direct
     if (previous) {  // born now (§4), or drawn in full in a sequence's first frame
       s.frames_left = stroke_lifetime(s.seed, opt);
       s.age = first_frame ? opt.fade_frames : 0;
-      placer.accept(s, ink_share(s));
-    } else {
-      placer.accept(s);
+      s.fade = stroke_fade(s.age, s.frames_left, opt.fade_frames);
     }
+    placer.accept(s, previous ? drawn_share(s) : 1.0);
     strokes.push_back(std::move(s));
   }
   return placer.finish(std::move(strokes), rejected, carry);
