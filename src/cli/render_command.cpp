@@ -16,6 +16,7 @@
 #include "pipeline/choose_setting.h"
 #include "pipeline/prepare_scene.h"
 #include "pipeline/render_frame.h"
+#include "pipeline/run_frames.h"
 #include "pipeline/sequence.h"
 #include "pipeline/sheet.h"
 #include "raster/gl_context.h"
@@ -87,6 +88,7 @@ using ExtraCounts = std::vector<std::pair<std::string, double>>;
 struct SceneSetup {
   double gl_setup_ms = 0.0;  // making the renderers
   ExtraCounts extra;         // for the first frame's stats
+  bool draw_ahead = false;   // a sequence's frames drawn on this thread, finished on a helper
 };
 
 int render_still(const RenderArgs& args, const Scene& scene, const PreparedScene& prepared,
@@ -159,42 +161,46 @@ int render_sequence(const RenderArgs& args, const Scene& scene, const PreparedSc
   for (const std::string& p : routes.whole)
     whole.push_back(std::make_unique<SequenceFile>(p, count, scene.animation.fps));
 
-  std::vector<FrameStats> stats;
-  // --warmup: the frames before the first, rendered unwritten for the state they hand on
-  // (a frame that hands on nothing is not rendered: the frames after it do not depend on it).
-  // The progress line counts them with the frames.
+  // The frames rendered, in order: --warmup's, rendered unwritten for the state they hand on
+  // (a frame that hands on nothing is not rendered: the frames after it do not depend on it),
+  // then the frames asked for. --resume: a frame already written that hands state on
+  // (particles' phases, hatch strokes, randomized detection's start) is rendered all the
+  // same, unwritten, so that the frames after it are those of an uninterrupted run; one that
+  // hands on nothing is skipped. The progress line counts the warm-up with the frames.
+  struct Job {
+    int frame;
+    bool write;
+  };
+  std::vector<Job> jobs;
   const int warmup = carries_state(opt) ? plan.frames.first - plan.warmup_first : 0;
+  for (int k = plan.frames.first - warmup; k < plan.frames.first; ++k) jobs.push_back({k, false});
   Progress progress(warmup + count, progress_shown);
-  Timer warmup_timer;
-  for (int k = plan.frames.first - warmup; k < plan.frames.first; ++k) {
-    sequence.render(k, renderers);
-    ++seq.warmup_frames;
-    progress.frame_done();
-  }
-  seq.warmup_ms = warmup_timer.ms();
-  Timer frames_timer;
   for (int k = plan.frames.first; k <= plan.frames.last; ++k) {
-    if (done_already(k)) {
-      // A frame that hands state on (particles' phases, randomized detection's start) is
-      // rendered all the same, unwritten, so that the frames after it are those of an
-      // uninterrupted run.
-      if (carries_state(opt)) sequence.render(k, renderers);
+    const bool done = done_already(k);
+    if (!done || carries_state(opt)) jobs.push_back({k, !done});
+    else progress.frame_done();
+  }
+
+  std::vector<FrameStats> stats;
+  // Each frame rendered in ms: written (its files appear together or not at all), or only
+  // counted when it is a warm-up or an already-written frame.
+  Timer frames_timer;
+  bool warmed_up = warmup == 0;
+  auto complete = [&](const Job& job, const FrameResult& r, double render_ms) {
+    if (!job.write) {
+      if (job.frame < plan.frames.first) ++seq.warmup_frames;
       progress.frame_done();
-      continue;
+      return;
     }
-    Timer frame_timer;
-    FrameResult r;
-    try {
-      r = sequence.render(k, renderers);
-    } catch (const InputError& e) {
-      const std::string what = e.what();
-      if (what.find("frame " + std::to_string(k) + ":") != std::string::npos) throw;
-      throw InputError("frame " + std::to_string(k) + ": " + what);
+    if (!warmed_up) {
+      seq.warmup_ms = frames_timer.ms();
+      frames_timer.restart();
+      warmed_up = true;
     }
-    Timer write_timer;  // the frame's files appear together or not at all
+    Timer write_timer;
     OutputFiles files;
     for (const std::string& p : routes.per_frame) {
-      const std::string path = expand_pattern(p, k);
+      const std::string path = expand_pattern(p, job.frame);
       files.add(path, frame_file_bytes(r.frame, path));
     }
     files.commit(announce);
@@ -202,10 +208,17 @@ int render_sequence(const RenderArgs& args, const Scene& scene, const PreparedSc
     const double export_ms = write_timer.ms();
     seq.writing_ms += export_ms;
     ++seq.frames;
-    stats.push_back(frame_stats(r, prepared, export_ms, frame_timer.ms()));
+    stats.push_back(frame_stats(r, prepared, export_ms, render_ms + export_ms));
     if (stats.size() == 1) stats[0].counts.insert(stats[0].counts.end(), setup.extra.begin(), setup.extra.end());
     progress.frame_done();
-  }
+  };
+  // On two threads or more, each frame is finished on a helper thread while this one writes
+  // the frame before and draws the next (run_frames); the files are those of one thread.
+  std::vector<int> numbers;
+  for (const Job& job : jobs) numbers.push_back(job.frame);
+  seq.pipelined = setup.draw_ahead && jobs.size() > 1;
+  run_frames(sequence, renderers, numbers, setup.draw_ahead,
+             [&](size_t i, const FrameResult& r, double ms) { complete(jobs[i], r, ms); });
   // The files of the whole sequence and the stats appear together or not at all.
   Timer finish_timer;
   for (auto& w : whole) w->finish();
@@ -337,6 +350,11 @@ int render_command(const RenderArgs& args) {
   if (scene.accuracy_px > 0.0 && opt.link.mode == LinkMode::Particles)
     throw InputError(scene.source, "'--accuracy' chooses the visibility, and '--linking particles' needs "
                                    "'--visibility id': give one of them");
+  // A sequence on two threads or more is drawn on this one and finished on a helper
+  // (render_sequence), which keeps both cores busy: OpenGL then draws on this thread alone.
+  SceneSetup setup;
+  setup.draw_ahead = is_sequence(scene) && thread_count() > 1 && draws_ahead(opt);
+  if (setup.draw_ahead) draw_gl_on_calling_thread();
   check_image_sizes(scene, opt);
   const PreparedScene prepared = prepare_scene(scene);
   for (const std::string& w : prepared.warnings) std::cerr << "inkline: warning: " << w << '\n';
@@ -348,7 +366,6 @@ int render_command(const RenderArgs& args) {
   if (scene.accuracy_px > 0.0) needs.id_image = scene.accuracy_px >= tol::kAccuracyExactBelowPx;
   Timer gl_setup;
   SceneRenderers renderers(prepared.geometry, needs);
-  SceneSetup setup;
   setup.gl_setup_ms = gl_setup.ms();
   if (scene.accuracy_px > 0.0) choose_visibility(args, scene, prepared, renderers, opt, setup.extra);
   if (is_sequence(scene)) return render_sequence(args, scene, prepared, opt, renderers, setup, total);

@@ -8,18 +8,26 @@
 
 namespace inkline {
 
-HatchFrame hatch_frame(SceneRenderers& renderers, const MeshGeometry& g, const Camera& cam,
-                       glm::dvec3 light_dir, const std::vector<Stroke>& lines,
-                       const HatchOptions& opt, const std::vector<HatchStroke>* previous) {
-  HatchFrame out;
-  const bool coherent = previous != nullptr;
+HatchImages hatch_images(SceneRenderers& renderers, const Camera& cam, glm::dvec3 light_dir, bool with_faces) {
+  HatchImages out;
   Timer t;
-  const ToneImage tone = renderers.tone().render(cam, light_dir);
+  out.tone = renderers.tone().render(cam, light_dir);
   out.ms.emplace_back("tone_image", t.ms());
   t.restart();
-  const DirectionImage direction = renderers.direction().render(cam, coherent);
+  out.direction = renderers.direction().render(cam, with_faces);
   out.ms.emplace_back("direction_image", t.ms());
-  t.restart();
+  return out;
+}
+
+HatchFrame hatch_frame(HatchImages images, const MeshGeometry& g, const Camera& cam,
+                       const std::vector<Stroke>& lines, const HatchOptions& opt,
+                       const std::vector<HatchStroke>* previous) {
+  HatchFrame out;
+  const bool coherent = previous != nullptr;
+  const ToneImage& tone = images.tone;
+  const DirectionImage& direction = images.direction;
+  out.ms = std::move(images.ms);
+  Timer t;
   const SilhouetteImage sil = silhouette_image(lines, cam.width, cam.height);
   out.ms.emplace_back("silhouette_image", t.ms());
   MovedStrokes moved;
@@ -48,6 +56,12 @@ HatchFrame hatch_frame(SceneRenderers& renderers, const MeshGeometry& g, const C
   }
   out.strokes = std::move(placed.strokes);
   return out;
+}
+
+HatchFrame hatch_frame(SceneRenderers& renderers, const MeshGeometry& g, const Camera& cam,
+                       glm::dvec3 light_dir, const std::vector<Stroke>& lines,
+                       const HatchOptions& opt, const std::vector<HatchStroke>* previous) {
+  return hatch_frame(hatch_images(renderers, cam, light_dir, previous != nullptr), g, cam, lines, opt, previous);
 }
 
 }  // namespace inkline

@@ -30,6 +30,26 @@ struct HatchFrame {
   StageTimes ms;
 };
 
+/// What hatching draws with the scene's renderers: the tone and the direction image of the
+/// frame. It depends on the camera, the light and the geometry the renderers hold, never on
+/// the frame before, so that a sequence may draw it ahead (pipeline/sequence.h).
+struct HatchImages {
+  ToneImage tone;
+  DirectionImage direction;
+  StageTimes ms;  // tone_image, direction_image
+};
+
+/// The tone and direction images of the frame seen by cam, lit from light_dir (world,
+/// towards the light), drawn by renderers (made with shading). with_faces: the direction
+/// image keeps the face seen at each pixel (what a carried strokes list is anchored with).
+HatchImages hatch_images(SceneRenderers& renderers, const Camera& cam, glm::dvec3 light_dir, bool with_faces);
+
+/// Hatches the frame of g seen by cam (near/far set) from its images (hatch_images, with faces
+/// when previous is given). The rest as below; the images' times lead the frame's ms.
+HatchFrame hatch_frame(HatchImages images, const MeshGeometry& g, const Camera& cam,
+                       const std::vector<Stroke>& lines, const HatchOptions& opt,
+                       const std::vector<HatchStroke>* previous = nullptr);
+
 /// Hatches the frame of g seen by cam (near/far set) with the scene's tone and direction
 /// renderers (made with shading), lit from light_dir (world, towards the light). `lines` are
 /// the strokes the frame draws as its silhouettes and creases (the strokes stop where they

@@ -102,7 +102,9 @@ class Placer {
       glm::dvec2 pos = s.centre, prev = sgn == 0 ? d0 : -d0;
       for (double walked = 0.0; walked < reach[sgn] - tol::kHatchSamePointPx;) {
         const double len = std::min(1.0, reach[sgn] - walked);
-        glm::dvec2 d = dir_.vector_near(pos, [this](int x, int y) { return tone_.on_object(x, y); });
+        glm::dvec2 d = dir_.vector_near(
+            pos, [this](int x, int y) { return tone_.on_object(x, y); },
+            [this](int x, int y) { return doubled(x, y); });
         if (glm::dot(d, prev) < 0.0) d = -d;
         const glm::dvec2 q = pos + d * len;
         const bool clear = for_each_supercover_pixel(pos, q, w_, h_, [&](int x, int y) {
@@ -263,6 +265,15 @@ class Placer {
     return wsum > 0.0 ? sum / wsum : 0.0;
   }
 
+  // dir_.doubled_at(x, y), computed once per pixel: the walks sample each pixel many times.
+  glm::dvec2 doubled(int x, int y) const {
+    const size_t i = size_t(y) * size_t(w_) + size_t(x);
+    if (doubled_.empty()) doubled_.resize(diff_.size(), glm::dvec2(kUnset));
+    if (doubled_[i].x == kUnset) doubled_[i] = dir_.doubled_at(x, y);
+    return doubled_[i];
+  }
+  static constexpr double kUnset = 2.0;  // no cosine
+
   static int key_of(float d) { return d < 0.0f ? -1 : std::min(kLevels - 1, int(d)); }
 
   void set_key(size_t i, int k) {
@@ -284,6 +295,7 @@ class Placer {
   std::vector<float> cover_;       // scratch of pen_coverage, zero between strokes
   std::vector<size_t> touched_;
   std::vector<uint8_t> suppressed_;
+  mutable std::vector<glm::dvec2> doubled_;  // cache of doubled(), kUnset where not yet read
   std::vector<std::vector<uint32_t>> buckets_;
   int top_ = -1;
 };

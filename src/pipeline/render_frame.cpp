@@ -19,9 +19,8 @@ namespace {
 
 // Visible segments of the feature edges: from the ID reference image (the paper's method;
 // the image is kept for linking's neighbourhood search), or exactly in object space.
-VisibleSegments find_visible(const MeshGeometry& g, SceneRenderers& renderers, const Camera& cam,
-                             const DetectedEdges& detected, const FrameOptions& opt,
-                             IdImage& id_image, FrameStats& st) {
+VisibleSegments find_visible(const MeshGeometry& g, const Camera& cam, const DetectedEdges& detected,
+                             const FrameOptions& opt, const IdImage& id_image, FrameStats& st) {
   Timer t;
   if (opt.visibility_mode == VisibilityMode::Exact) {
     VisibleSegments v;
@@ -32,9 +31,6 @@ VisibleSegments find_visible(const MeshGeometry& g, SceneRenderers& renderers, c
     st.add_count("exact.candidate_tests", double(xs.candidate_tests));
     return v;
   }
-  id_image = renderers.ids().render(cam, detected.features, opt.id_scale);
-  st.add_ms("id_image", t.ms());
-  t.restart();
   VisibleSegments v = visible_segments(id_image, g, cam, detected.features, opt.visibility);
   st.add_ms("visibility", t.ms());
   return v;
@@ -130,35 +126,54 @@ bool carries_state(const FrameOptions& opt) {
   return carries_phase(opt) || carries_hatching(opt) || opt.detect.method == DetectMethod::Random;
 }
 
-FrameResult render_frame(const MeshGeometry& g, const Camera& cam, const FrameOptions& opt,
-                         SceneRenderers& renderers, int frame_number, const FrameState& state) {
-  FrameResult out;
+FrameImages draw_frame_images(const MeshGeometry& g, const Camera& cam, const FrameOptions& opt,
+                              SceneRenderers& renderers, int frame_number, const FrameState& state) {
+  FrameImages out;
   FrameStats& st = out.stats;
-  st.frame = frame_number;
-  out.frame.number = frame_number;
-  out.frame.width = cam.width;
-  out.frame.height = cam.height;
-  out.frame.mm_per_px = opt.mm_per_px;
   Timer t;
-
-  const DetectedEdges detected =
-      detect_edges(g, cam, opt.detect, state.silhouette_edges, detect_seed(frame_number));
+  out.detected = detect_edges(g, cam, opt.detect, state.silhouette_edges, detect_seed(frame_number));
   st.add_ms("detect", t.ms());
   if (opt.detect.method == DetectMethod::Random) {  // what it found of the brute force's silhouette
     t.restart();
     DetectOptions brute = opt.detect;
     brute.method = DetectMethod::Brute;
     const double all = image_length_px(g, cam, detect_edges(g, cam, brute).silhouette_edges);
-    const double found = image_length_px(g, cam, detected.silhouette_edges);
+    const double found = image_length_px(g, cam, out.detected.silhouette_edges);
     st.add_ms("detect_check", t.ms());
-    st.add_count("detect.edges_tested", double(detected.edges_tested));
+    st.add_count("detect.edges_tested", double(out.detected.edges_tested));
     st.add_count("detect.found_share", all > 0.0 ? found / all : 1.0);
   }
+  if (opt.visibility_mode == VisibilityMode::IdImage) {
+    t.restart();
+    out.id_image = renderers.ids().render(cam, out.detected.features, opt.id_scale);
+    st.add_ms("id_image", t.ms());
+  }
+  if (opt.hatch.enabled)  // a carried strokes list is anchored to the faces of the direction image
+    out.hatch = hatch_images(renderers, cam, opt.light_dir, state.sequence && carries_hatching(opt));
+  return out;
+}
 
-  IdImage id_image;
-  VisibleSegments visible = find_visible(g, renderers, cam, detected, opt, id_image, st);
+FrameResult render_frame(const MeshGeometry& g, const Camera& cam, const FrameOptions& opt,
+                         SceneRenderers& renderers, int frame_number, const FrameState& state) {
+  return finish_frame(g, cam, opt, draw_frame_images(g, cam, opt, renderers, frame_number, state), frame_number,
+                      state);
+}
 
-  t.restart();  // overlap correction + linking (or the naive chaining)
+FrameResult finish_frame(const MeshGeometry& g, const Camera& cam, const FrameOptions& opt, FrameImages images,
+                         int frame_number, const FrameState& state) {
+  FrameResult out;
+  out.stats = std::move(images.stats);
+  FrameStats& st = out.stats;
+  st.frame = frame_number;
+  out.frame.number = frame_number;
+  out.frame.width = cam.width;
+  out.frame.height = cam.height;
+  out.frame.mm_per_px = opt.mm_per_px;
+  const DetectedEdges& detected = images.detected;
+  const IdImage& id_image = images.id_image;
+  VisibleSegments visible = find_visible(g, cam, detected, opt, id_image, st);
+
+  Timer t;  // overlap correction + linking (or the naive chaining)
   const bool has_ids = opt.visibility_mode == VisibilityMode::IdImage;
   out.state = state;
   out.state.silhouette_edges = detected.silhouette_edges;
@@ -205,10 +220,12 @@ FrameResult render_frame(const MeshGeometry& g, const Camera& cam, const FrameOp
   if (opt.hatch.enabled) {  // hatching (pen-and-ink §3): under the lines, stopping at them
     t.restart();
     const bool coherent = state.sequence && carries_hatching(opt);  // §4: the strokes list carried
-    HatchFrame h = hatch_frame(renderers, g, cam, opt.light_dir, out.frame.strokes(LayerKind::Lines),
-                               opt.hatch, coherent ? &state.hatch : nullptr);
+    double images_ms = 0.0;  // drawn before, by draw_frame_images
+    for (const auto& [stage, ms] : images.hatch->ms) images_ms += ms;
+    HatchFrame h = hatch_frame(std::move(*images.hatch), g, cam, out.frame.strokes(LayerKind::Lines), opt.hatch,
+                               coherent ? &state.hatch : nullptr);
     st.add_ms(h.ms);
-    st.add_ms("hatch", t.ms());
+    st.add_ms("hatch", images_ms + t.ms());
     st.add_count("hatch_strokes", double(h.strokes.size()));
     if (h.tone_error) st.add_count("tone_error", *h.tone_error);
     if (coherent) add_hatch_counts(st, h);

@@ -3,6 +3,7 @@
 // -> stylize -> hatching. Each stage is a pure function of its inputs; the scene's
 // renderers (made once per scene, raster/scene_renderers.h) hold what OpenGL has uploaded,
 // so that frames of one scene share it.
+#include <optional>
 #include <vector>
 
 #include "core/camera.h"
@@ -10,10 +11,13 @@
 #include "core/mesh_geometry.h"
 #include "core/path.h"
 #include "core/segment.h"
+#include "hatch/hatch_frame.h"
 #include "options/frame_options.h"
 #include "pipeline/frame_state.h"
 #include "pipeline/stats.h"
+#include "raster/id_image.h"
 #include "raster/scene_renderers.h"
+#include "silhouette/detect_edges.h"
 
 namespace inkline {
 
@@ -43,10 +47,31 @@ bool carries_state(const FrameOptions& opt);
 /// (plot_frame), its timings and counts added to st as ms.plot* and counts.plot.* .
 void plot_in_place(Frame& frame, const PlotOptions& opt, FrameStats& st);
 
+/// The first part of a frame, everything it draws with the scene's renderers: the feature
+/// edges, the ID image (ID-image visibility) and hatching's tone and direction images. It
+/// reads nothing the frame before handed on but randomized detection's start (state's
+/// silhouette_edges; state.sequence tells a sequence's frame), so that a sequence may draw
+/// the next frame's images while this one is finished (pipeline/sequence.h).
+struct FrameImages {
+  DetectedEdges detected;
+  IdImage id_image;                  // empty with exact visibility
+  std::optional<HatchImages> hatch;  // when hatching
+  FrameStats stats;                  // ms.detect, (detect_check), id_image; detection's counts
+};
+
+FrameImages draw_frame_images(const MeshGeometry& g, const Camera& cam, const FrameOptions& opt,
+                              SceneRenderers& renderers, int frame_number = 1, const FrameState& state = {});
+
+/// The rest of the frame from its images, drawn with no renderer (so on any thread): the
+/// visible segments, linking, strokes, hidden lines, hatching's placement, layers and counts.
+/// g, cam, opt, frame_number and state as draw_frame_images had them.
+FrameResult finish_frame(const MeshGeometry& g, const Camera& cam, const FrameOptions& opt, FrameImages images,
+                         int frame_number = 1, const FrameState& state = {});
+
 /// Renders one frame of g seen by cam (near/far set) with the options opt, drawing with
 /// renderers, which must have been made from g for what opt needs (renderer_needs(opt);
 /// InternalError otherwise) and hold g as it is now (SceneRenderers::move_to). state: what
-/// the previous frame of a sequence handed on (empty for a still).
+/// the previous frame of a sequence handed on (empty for a still). Both parts above, in turn.
 FrameResult render_frame(const MeshGeometry& g, const Camera& cam, const FrameOptions& opt,
                          SceneRenderers& renderers, int frame_number = 1,
                          const FrameState& state = {});

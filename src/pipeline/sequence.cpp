@@ -93,28 +93,49 @@ MeshGeometry Sequence::geometry_at(int frame) const {
   return p.meshes_move ? animate::pose_geometry(shaped, p.motion) : shaped;
 }
 
-FrameResult Sequence::render(int frame, SceneRenderers& renderers) {
+bool draws_ahead(const FrameOptions& opt) { return opt.detect.method != DetectMethod::Random; }
+
+DrawnFrame Sequence::draw(int frame, SceneRenderers& renderers) {
   Timer t;
+  DrawnFrame out;
+  out.frame = frame;
   const animate::FramePose p = pose(frame);
-  const Camera cam = camera_of(p, frame);
+  out.camera = camera_of(p, frame);
   // The frame's geometry: deforming meshes re-made at the frame's time, then every mesh
   // moved by its motion; the renderers draw it from now on (the same faces, new positions).
   const bool deforms = !prepared_.deforming.empty() && time_of(frame) != 0.0;  // t = 0: at rest
-  MeshGeometry shaped, moved;
-  if (deforms) shaped = shape_at(prepared_, time_of(frame));
-  const MeshGeometry& base = deforms ? shaped : rest_;
-  if (p.meshes_move) moved = animate::pose_geometry(base, p.motion);
-  const MeshGeometry& g = p.meshes_move ? moved : base;
-  const bool changed = p.meshes_move || deforms;
-  if (changed || renderers_moved_) renderers.move_to(g);
+  if (deforms || p.meshes_move) {
+    MeshGeometry shaped;
+    if (deforms) shaped = shape_at(prepared_, time_of(frame));
+    const MeshGeometry& base = deforms ? shaped : rest_;
+    out.moved = std::make_unique<const MeshGeometry>(p.meshes_move ? animate::pose_geometry(base, p.motion)
+                                                                   : std::move(shaped));
+  }
+  out.geometry = out.moved ? out.moved.get() : &rest_;
+  const bool changed = out.moved != nullptr;
+  if (changed || renderers_moved_) renderers.move_to(*out.geometry);
   renderers_moved_ = changed;
-  FrameOptions opt = opt_;
-  opt.light_dir = p.light_dir;
-  const double pose_ms = t.ms();
-  FrameResult r = render_frame(g, cam, opt, renderers, frame, state_);
-  state_ = r.state;  // frames are rendered in order: each hands on to the next
-  r.stats.ms.insert(r.stats.ms.begin(), {"pose", pose_ms});
+  out.options = opt_;
+  out.options.light_dir = p.light_dir;
+  out.pose_ms = t.ms();
+  // What the images read of the state: that the frame is a sequence's, and where randomized
+  // detection starts (never drawn ahead: draws_ahead).
+  FrameState start;
+  start.sequence = true;
+  if (!draws_ahead(opt_)) start.silhouette_edges = state_.silhouette_edges;
+  out.images = draw_frame_images(*out.geometry, out.camera, out.options, renderers, frame, start);
+  out.draw_ms = t.ms();
+  return out;
+}
+
+FrameResult Sequence::finish(DrawnFrame drawn) {
+  FrameResult r = finish_frame(*drawn.geometry, drawn.camera, drawn.options, std::move(drawn.images), drawn.frame,
+                               state_);
+  state_ = r.state;  // frames are finished in order: each hands on to the next
+  r.stats.ms.insert(r.stats.ms.begin(), {"pose", drawn.pose_ms});
   return r;
 }
+
+FrameResult Sequence::render(int frame, SceneRenderers& renderers) { return finish(draw(frame, renderers)); }
 
 }  // namespace inkline

@@ -1,6 +1,7 @@
 #pragma once
 // A scene rendered as a sequence of frames: its timeline, each frame posed (camera, light,
 // meshes) and rendered with the state the frame before handed on (FrameState).
+#include <memory>
 #include <vector>
 
 #include "animate/pose.h"
@@ -32,6 +33,25 @@ bool is_sequence(const Scene& scene);
 /// or --frames reaches outside the animation's frames.
 SequencePlan plan_sequence(const Scene& scene);
 
+/// A frame of a sequence posed and its images drawn (Sequence::draw): what Sequence::finish
+/// completes. It owns what it needs, so that it may be finished on another thread while the
+/// sequence draws the next frame.
+struct DrawnFrame {
+  int frame = 0;
+  Camera camera;         // near and far set
+  FrameOptions options;  // the sequence's, lit as the frame is
+  std::unique_ptr<const MeshGeometry> moved;  // the frame's geometry when a mesh moves or deforms
+  const MeshGeometry* geometry = nullptr;     // moved, or the meshes at rest
+  FrameImages images;
+  double pose_ms = 0.0;  // posing the geometry and the camera
+  double draw_ms = 0.0;  // all of draw, the pose included
+};
+
+/// Whether frame k+1 of a sequence drawn with opt may be drawn (Sequence::draw) before frame k
+/// is finished: unless randomized detection starts each frame from the silhouette the frame
+/// before found.
+bool draws_ahead(const FrameOptions& opt);
+
 class Sequence {
  public:
   /// The scene's animation over plan.timeline. Without a scene camera, the camera is framed
@@ -48,6 +68,16 @@ class Sequence {
   /// order). Adds ms.pose to the frame's stats. Throws InputError naming the frame when its
   /// camera is degenerate (the eye at the target, up along the view).
   FrameResult render(int frame, SceneRenderers& renderers);
+
+  /// render() in two parts. draw: frame k posed, the renderers moved to it and its images
+  /// drawn (draw_frame_images); it reads none of the state the frames hand on (but randomized
+  /// detection's start, see draws_ahead), so frame k+1 may be drawn while frame k is finished
+  /// on another thread. Only one thread may draw (the renderers' OpenGL context is one).
+  DrawnFrame draw(int frame, SceneRenderers& renderers);
+  /// finish: the frame's FrameResult from its images and the state the frame finished before
+  /// handed on (frames are finished in order; finish_frame), which it then keeps for the next.
+  /// It uses no renderer.
+  FrameResult finish(DrawnFrame drawn);
 
   /// The camera at frame k, near and far set.
   Camera camera_at(int frame) const;

@@ -73,6 +73,7 @@ std::string stats_json(const std::vector<FrameStats>& frames, const SequenceStat
                                           {"gl_setup_ms", s.gl_setup_ms},
                                           {"warmup_frames", double(s.warmup_frames)},
                                           {"warmup_ms", s.warmup_ms},
+                                          {"pipelined", s.pipelined ? 1.0 : 0.0},
                                           {"fps", s.frames_ms > 0.0 ? s.frames * 1000.0 / s.frames_ms : 0.0},
                                           {"fps_without_writing", render_ms > 0.0 ? s.frames * 1000.0 / render_ms : 0.0}});
   }

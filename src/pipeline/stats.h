@@ -35,11 +35,15 @@ struct SequenceStats {
   double writing_ms = 0.0;   // of which writing files
   int warmup_frames = 0;     // frames rendered unwritten before the first (--warmup)
   double warmup_ms = 0.0;    // their time (before frames_ms)
+  /// Whether each frame was finished on a helper thread while the next was drawn and the one
+  /// before written (render_command): then writing overlaps rendering, and
+  /// fps_without_writing is the rate had writing taken no time on the drawing thread.
+  bool pipelined = false;
 };
 
 /// {"frames": [{"frame": 1, "ms": {…}, "counts": {…}}, …]}, and for a sequence
 /// "sequence": {"frames", "total_ms", "load_ms", "gl_setup_ms", "warmup_frames", "warmup_ms",
-/// "fps" (frames per second of rendering and writing, after the warm-up), "fps_without_writing"}.
+/// "pipelined" (0 or 1), "fps" (frames per second of rendering and writing, after the warm-up), "fps_without_writing"}.
 std::string stats_json(const std::vector<FrameStats>& frames, const SequenceStats* sequence = nullptr);
 
 }  // namespace inkline

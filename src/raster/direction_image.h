@@ -38,11 +38,23 @@ struct DirectionImage {
   /// p; `on(x, y)` says which pixels count (the object's). vector_at(floor(p)) where none does
   /// or they cancel.
   template <class On>
-  glm::dvec2 vector_near(glm::dvec2 p, On on) const;
+  glm::dvec2 vector_near(glm::dvec2 p, On on) const {
+    return vector_near(p, on, [this](int x, int y) { return doubled_at(x, y); });
+  }
+  /// The same with the pixels' doubled-angle vectors from doubled(x, y), which must equal
+  /// doubled_at(x, y) (a caller that samples often keeps them: hatch placement).
+  template <class On, class Doubled>
+  glm::dvec2 vector_near(glm::dvec2 p, On on, Doubled doubled) const;
+  /// The unit vector of twice the angle at a pixel, (cos 2θ, sin 2θ): a direction as a line,
+  /// which averages without regard to its sign.
+  glm::dvec2 doubled_at(int x, int y) const {
+    const double a2 = 2.0 * double(at(x, y)) * (3.14159265358979323846 / 180.0);
+    return {std::cos(a2), std::sin(a2)};
+  }
 };
 
-template <class On>
-glm::dvec2 DirectionImage::vector_near(glm::dvec2 p, On on) const {
+template <class On, class Doubled>
+glm::dvec2 DirectionImage::vector_near(glm::dvec2 p, On on, Doubled doubled) const {
   const double fx = p.x - 0.5, fy = p.y - 0.5;
   const int x0 = int(std::floor(fx)), y0 = int(std::floor(fy));
   const double ax = fx - x0, ay = fy - y0;
@@ -52,8 +64,7 @@ glm::dvec2 DirectionImage::vector_near(glm::dvec2 p, On on) const {
       const int x = x0 + dx, y = y0 + dy;
       if (x < 0 || y < 0 || x >= width || y >= height || !on(x, y)) continue;
       const double w = (dx ? ax : 1.0 - ax) * (dy ? ay : 1.0 - ay);
-      const double a2 = 2.0 * double(at(x, y)) * (3.14159265358979323846 / 180.0);
-      sum += w * glm::dvec2(std::cos(a2), std::sin(a2));
+      sum += w * doubled(x, y);
     }
   if (glm::dot(sum, sum) < 1e-12) return vector_at(int(std::floor(p.x)), int(std::floor(p.y)));
   const double a = 0.5 * std::atan2(sum.y, sum.x);

@@ -1,6 +1,7 @@
 #include "raster/gl_context.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <vector>
 
 #include "core/errors.h"
@@ -41,6 +42,8 @@ void GlContext::make_current() {
   if (!OSMesaMakeCurrent(impl_->ctx, impl_->dummy.data(), GL_UNSIGNED_BYTE, 1, 1))
     throw InternalError("inkline: could not make the OSMesa context current");
 }
+
+void draw_gl_on_calling_thread() { setenv("LP_NUM_THREADS", "0", /*overwrite=*/0); }
 
 GlContext& shared_gl_context() {
   // Never destroyed: renderers held in other statics may outlive any destruction order.

@@ -25,4 +25,10 @@ class GlContext {
 /// The process-wide context (OSMesa contexts are costly to make; one serves every image).
 GlContext& shared_gl_context();
 
+/// Asks llvmpipe to draw on the thread that calls OpenGL, with no rasterizer threads of its
+/// own (LP_NUM_THREADS=0), for a run whose own threads keep every core busy: its threads would
+/// only take turns with them. The images are the same either way. Takes effect only before
+/// the context is first made, and never over an LP_NUM_THREADS the environment sets.
+void draw_gl_on_calling_thread();
+
 }  // namespace inkline

@@ -141,7 +141,9 @@ TEST(sequence, outputs_that_cannot_hold_a_sequence_are_refused) {
 }
 
 // A frame that fails stops the run with exit 2 and a message naming it; the frames written
-// before it stay, complete (each the same as when rendered alone).
+// before it stay, complete (each the same as when rendered alone). On one thread, and on two,
+// where frame 3 is drawn while frame 2 is finished on the helper thread: frame 2 is still
+// written first, as one thread writes it.
 TEST(sequence, a_failing_frame_stops_the_run_and_keeps_the_frames_before) {
   if (!fs::exists(kTriceratops)) GTEST_SKIP() << "run samples/fetch-meshes.sh";
   const std::string dir = test::fresh_dir("seq-fails");
@@ -151,12 +153,15 @@ TEST(sequence, a_failing_frame_stops_the_run_and_keeps_the_frames_before) {
                                 << "  <camera-key frame=\"1\" eye=\"2,0,0\"/>\n"
                                 << "  <camera-key frame=\"5\" eye=\"-2,0,0\"/>\n"  // at frame 3 the eye is the target
                                 << "</animation>\n</inkline>\n";
-  const test::CommandRun r = run_inkline("render s.xml -q -o out/f-####.svg", dir);
-  EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_NE(r.output.find("s.xml: frame 3: the camera: the eye is at the target"), std::string::npos) << r.output;
-  EXPECT_EQ(files_in(dir + "/out"), (std::vector<std::string>{"f-0001.svg", "f-0002.svg"}));
   ASSERT_EQ(run_inkline("render s.xml -q --frames 2 -o alone.svg", dir).code, 0);
-  EXPECT_EQ(slurp(dir + "/out/f-0002.svg"), slurp(dir + "/alone.svg"));
+  for (const std::string threads : {"1", "2"}) {
+    const std::string out = "out" + threads;
+    const test::CommandRun r = run_inkline("render s.xml -q --threads " + threads + " -o " + out + "/f-####.svg", dir);
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(r.output.find("s.xml: frame 3: the camera: the eye is at the target"), std::string::npos) << r.output;
+    EXPECT_EQ(files_in(dir + "/" + out), (std::vector<std::string>{"f-0001.svg", "f-0002.svg"})) << threads;
+    EXPECT_EQ(slurp(dir + "/" + out + "/f-0002.svg"), slurp(dir + "/alone.svg")) << threads;
+  }
 }
 
 // The check: kill a 60-frame render at a random moment, resume, and every frame is
