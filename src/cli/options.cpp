@@ -119,7 +119,8 @@ Each option overrides the scene file's setting of the same name (inkline setting
               "inkline-out/NAME.svg, .pdf and .png)");
   out += wrap("  --stats FILE.json", "per-frame milliseconds of each stage and counts");
   out += wrap("  -q, --quiet", "do not print the paths written");
-  out += wrap("  --threads N", "threads the stages may use (default 0: one per core); the output "
+  out += wrap("  --threads N", "threads the stages may use (default 0: one per core; from 2, a "
+              "sequence finishes each frame on a second thread while it draws the next); the output "
               "is the same for any N");
   return out;
 }

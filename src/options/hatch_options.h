@@ -79,8 +79,10 @@ struct HatchOptions {
   /// Hysteresis for the strokes carried over (§4 iii–iv hold them to the rules of new ones;
   /// a stroke placed at the edge of what the rules allow would then die at the least move):
   /// a carried stroke is crowded out only nearer to a placed one than this share of the
-  /// nearness distance, and its overdraw check allows this multiple of `overdraw`.
-  double carry_near_share = 0.5;        // [1]
+  /// nearness distance, and its overdraw check allows this multiple of `overdraw`. (0.3 with
+  /// carry_tone_share 1.5 below; 0.5 carried as much with it, 0.690 against 0.701 of the
+  /// turntable's strokes, the difference within the frame-to-frame spread.)
+  double carry_near_share = 0.3;        // [1]
   double carry_overdraw_share = 1.5;    // [1]
   /// A carried stroke walks from its centre at most as far as it reached the frame before plus
   /// this, each way, so that its ends move with the surface instead of jumping a step, and a
@@ -89,10 +91,12 @@ struct HatchOptions {
   /// 70.7 % / 579, 0.1: 69.0 % / 531, 0.25: 64.6 % / 472, a whole step: 51.6 % / 400.
   double carry_growth_px = 0.05;        // [px a frame]
   /// It is placed again only where the difference at its centre is at least this share of
-  /// `tolerance`: 1, the rule of new strokes (where the tone is met already, as when the light
-  /// turns away, it goes; 0.5 kept 1 % more strokes on the triceratops turntable but left a
-  /// sphere under a turning light 14 % darker than its tone error placed anew, against 5 %).
-  double carry_tone_share = 1.0;        // [1]
+  /// `tolerance` (1 is the rule of new strokes). Where the tone is met already, as when the
+  /// light turns away, it goes. With 1, a sphere under a turning light kept strokes where the
+  /// light had left: its tone error was 10–16 % above placing each frame anew in 16 of 20
+  /// frames. With 1.5 every frame of the four cases of docs/accuracy.md ("Hatching across
+  /// frames") is within 10 % of placing it anew, and the carried share is 0.002–0.024 lower.
+  double carry_tone_share = 1.5;        // [1]
   /// Whether hatch_frame measures the tone error (compare_tone, about 5 ms a 640×480 frame):
   /// a figure of --stats only, so the program leaves it out when no stats file is written.
   bool measure_tone_error = true;
