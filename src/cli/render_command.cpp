@@ -171,8 +171,12 @@ int render_sequence(const RenderArgs& args, const Scene& scene, const PreparedSc
     int frame;
     bool write;
   };
+  // Carried hatching first renders --hatch-preroll frames before the timeline, the motion run
+  // backwards, when the run starts at its first frame (or warms up from it): the strokes list
+  // settles before anything is written, and every run that starts there alike.
   std::vector<Job> jobs;
-  const int warmup = carries_state(opt) ? plan.frames.first - plan.warmup_first : 0;
+  int warmup = carries_state(opt) ? plan.frames.first - plan.warmup_first : 0;
+  if (carries_hatching(opt) && plan.warmup_first == plan.timeline.first) warmup += opt.hatch.preroll_frames;
   for (int k = plan.frames.first - warmup; k < plan.frames.first; ++k) jobs.push_back({k, false});
   Progress progress(warmup + count, progress_shown);
   for (int k = plan.frames.first; k <= plan.frames.last; ++k) {

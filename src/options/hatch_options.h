@@ -75,6 +75,14 @@ struct HatchOptions {
   int min_lifetime = 24;                // [frames]
   int lifetime_spread = 24;             // [frames]
   int fade_frames = 1;                  // [frames], 0: no fading
+  /// A run that starts at the timeline's first frame first renders this many frames before
+  /// it, unwritten, posed as the animation runs backwards from it (render_command), so that
+  /// the strokes list has settled somewhat when the first frame is drawn: placed from
+  /// nothing, strokes are cut and replaced over the first frames as the lines slide over
+  /// them. On the triceratops turntable (docs/accuracy.md, "Pre-roll") frame 2 keeps 0.53 of
+  /// its strokes instead of 0.40, the mean 0.735 instead of 0.701; 8 frames carried 0.740
+  /// but left the sphere under a turning light more than 10 % off its tone in 6 frames.
+  int preroll_frames = 4;               // [frames]
   HatchFade fade = HatchFade::Width;
   /// Hysteresis for the strokes carried over (§4 iii–iv hold them to the rules of new ones;
   /// a stroke placed at the edge of what the rules allow would then die at the least move):

@@ -33,7 +33,7 @@ struct SequenceStats {
   double total_ms = 0.0;     // the whole run, from the start of the process to the last file
   double frames_ms = 0.0;    // rendering and writing the frames (after load and GL set-up)
   double writing_ms = 0.0;   // of which writing files
-  int warmup_frames = 0;     // frames rendered unwritten before the first (--warmup)
+  int warmup_frames = 0;     // frames rendered unwritten before the first (--warmup, --hatch-preroll)
   double warmup_ms = 0.0;    // their time (before frames_ms)
   /// Whether each frame was finished on a helper thread while the next was drawn and the one
   /// before written (render_command): then writing overlaps rendering, and

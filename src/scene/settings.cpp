@@ -453,6 +453,11 @@ std::vector<Setting<Scene>> make_scene_settings() {
   t.push_back(whole<S>({"hatch", "fade-frames", "--hatch-fade-frames", kHatching}, Range{0.0, 1000.0}, "frames",
                        "a stroke fades in over its first this many frames and out over its last",
                        [](auto& s) -> auto& { return s.frame.hatch.fade_frames; }));
+  t.push_back(whole<S>({"hatch", "preroll", "--hatch-preroll", kHatching}, Range{0.0, 1000.0}, "frames",
+                       "animations with coherence: this many frames before the timeline's first are "
+                       "rendered unwritten, the motion run backwards, so that the strokes have "
+                       "settled by the first frame",
+                       [](auto& s) -> auto& { return s.frame.hatch.preroll_frames; }));
 
   // <animation>: the timeline and the shorthands; --frames picks the frames rendered.
   {

@@ -74,9 +74,19 @@ TEST(hatch_coherence, the_triceratops_turntable_redraws_its_strokes) {
   const std::string dir = test::fresh_dir("hatch-coherence-triceratops");
   render_both("render " + kTriceratops + kCamera + " --frames 1-20 --turntable 40", dir);
   const std::vector<double> on = carried(dir, "on-", 20), off = carried(dir, "off-", 20);
-  // Measured (docs/accuracy.md, "Hatching across frames"): 0.72 on (median 0.77), 0.29 off.
+  // Measured (docs/accuracy.md, "Hatching across frames"): 0.735 on (median 0.76), 0.29 off.
   EXPECT_GE(mean(on), 0.65);
   EXPECT_GE(mean(on), 2.0 * mean(off));
+  // The pre-roll: without it the first pairs carry less (measured 0.40 against 0.53 at the
+  // first, 0.49 against 0.56 at the second).
+  ASSERT_EQ(run_inkline("render " + kTriceratops + kCamera + " --timeline 1-20 --turntable 40 --hatch-preroll 0 "
+                        "--frames 1-3 -o bare-####.svg",
+                        dir)
+                .code,
+            0);
+  const std::vector<double> bare = carried(dir, "bare-", 3);
+  EXPECT_GT(on[0], bare[0] + 0.05);
+  EXPECT_GT(on[1], bare[1] + 0.03);
   // The tone stays that of placing each frame anew (within 10 % on average, 20 % every frame).
   const std::vector<double> tone_on = counts(dir + "/on.json", "tone_error"),
                             tone_off = counts(dir + "/off.json", "tone_error");
@@ -87,8 +97,8 @@ TEST(hatch_coherence, the_triceratops_turntable_redraws_its_strokes) {
   // The stats say what became of the strokes: carried, new, dropped and why.
   const std::vector<double> kept = counts(dir + "/on.json", "carried"), fresh = counts(dir + "/on.json", "new");
   ASSERT_EQ(kept.size(), 20u);
-  EXPECT_EQ(kept[0], 0.0);
-  for (size_t k = 1; k < 20; ++k) EXPECT_GT(kept[k], fresh[k]) << "frame " << k + 1;
+  // Frame 1 too carries most of its strokes: from the pre-roll's frames before it.
+  for (size_t k = 0; k < 20; ++k) EXPECT_GT(kept[k], fresh[k]) << "frame " << k + 1;
   for (const char* why : {"off_surface", "hidden", "lifetime", "crowded", "overdraw", "length"})
     EXPECT_EQ(counts(dir + "/on.json", why).size(), 20u) << why;
   EXPECT_TRUE(counts(dir + "/off.json", "carried").empty());  // nothing carried, nothing said
@@ -135,15 +145,19 @@ TEST(hatch_coherence, resume_renders_what_an_uninterrupted_run_does) {
 TEST(hatch_coherence, born_and_dying_strokes_are_drawn_thinner_or_lighter) {
   if (!fs::exists(kTriceratops)) GTEST_SKIP() << "run samples/fetch-meshes.sh";
   const std::string dir = test::fresh_dir("hatch-coherence-fade");
+  const std::string cmd = "render " + kTriceratops + kCamera + " --size 320x240 --turntable 8 --frames 1-4";
   for (const char* fade : {"width", "opacity", "off"}) {
-    const auto r = run_inkline("render " + kTriceratops + kCamera + " --size 320x240 --turntable 8 --frames 1-4 --hatch-fade " +
-                                   fade + " -o " + fade + "-####.svg",
-                               dir);
+    const auto r = run_inkline(cmd + " --hatch-fade " + fade + " -o " + fade + "-####.svg", dir);
     ASSERT_EQ(r.code, 0) << r.output;
   }
-  // Frame 1 is drawn in full; later frames hold new strokes, fading in.
+  // The first frame a run renders is drawn in full (here frame 1, without a pre-roll); later
+  // frames hold new strokes, fading in. With the pre-roll, frame 1 holds them too.
+  ASSERT_EQ(run_inkline(cmd + " --hatch-preroll 0 -o bare-####.svg --stats bare.json", dir).code, 0);
+  EXPECT_EQ(test::slurp(test::frame_file(dir, "bare-", 1)).find("stroke-width:0.5;"), std::string::npos);
+  EXPECT_NE(test::slurp(test::frame_file(dir, "bare-", 4)).find("stroke-width:0.5;"), std::string::npos);
+  EXPECT_EQ(counts(dir + "/bare.json", "carried").at(0), 0.0);  // placed from nothing
   const std::string first = test::slurp(test::frame_file(dir, "width-", 1)), later = test::slurp(test::frame_file(dir, "width-", 4));
-  EXPECT_EQ(first.find("stroke-width:0.5;"), std::string::npos);
+  EXPECT_NE(first.find("stroke-width:0.5;"), std::string::npos);
   EXPECT_NE(later.find("stroke-width:0.5;"), std::string::npos);
   EXPECT_NE(test::slurp(test::frame_file(dir, "opacity-", 4)).find("stroke-opacity:0.5;"), std::string::npos);
   const std::string plain = test::slurp(test::frame_file(dir, "off-", 4));
