@@ -456,7 +456,7 @@ std::vector<Setting<Scene>> make_scene_settings() {
   t.push_back(whole<S>({"hatch", "preroll", "--hatch-preroll", kHatching}, Range{0.0, 1000.0}, "frames",
                        "animations with coherence: this many frames before the timeline's first are "
                        "rendered unwritten, the motion run backwards, so that the strokes have "
-                       "settled by the first frame",
+                       "begun to settle by the first frame",
                        [](auto& s) -> auto& { return s.frame.hatch.preroll_frames; }));
 
   // <animation>: the timeline and the shorthands; --frames picks the frames rendered.
