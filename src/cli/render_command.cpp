@@ -220,9 +220,8 @@ int render_sequence(const RenderArgs& args, const Scene& scene, const PreparedSc
   // the frame before and draws the next (run_frames); the files are those of one thread.
   std::vector<int> numbers;
   for (const Job& job : jobs) numbers.push_back(job.frame);
-  seq.pipelined = setup.draw_ahead && jobs.size() > 1;
-  run_frames(sequence, renderers, numbers, setup.draw_ahead,
-             [&](size_t i, const FrameResult& r, double ms) { complete(jobs[i], r, ms); });
+  seq.pipelined = run_frames(sequence, renderers, numbers, setup.draw_ahead,
+                             [&](size_t i, const FrameResult& r, double ms) { complete(jobs[i], r, ms); });
   // The files of the whole sequence and the stats appear together or not at all.
   Timer finish_timer;
   for (auto& w : whole) w->finish();

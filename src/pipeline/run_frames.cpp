@@ -26,7 +26,7 @@ auto naming_frame(int k, Part&& part) {
 
 }  // namespace
 
-void run_frames(Sequence& sequence, SceneRenderers& renderers, const std::vector<int>& frames, bool draw_ahead,
+bool run_frames(Sequence& sequence, SceneRenderers& renderers, const std::vector<int>& frames, bool draw_ahead,
                 const FrameDone& done) {
   if (!draw_ahead || frames.size() < 2) {
     for (size_t i = 0; i < frames.size(); ++i) {
@@ -34,7 +34,7 @@ void run_frames(Sequence& sequence, SceneRenderers& renderers, const std::vector
       const FrameResult r = naming_frame(frames[i], [&] { return sequence.render(frames[i], renderers); });
       done(i, r, t.ms());
     }
-    return;
+    return false;
   }
   auto draw = [&](size_t i) { return naming_frame(frames[i], [&] { return sequence.draw(frames[i], renderers); }); };
   DrawnFrame next = draw(0);
@@ -65,6 +65,7 @@ void run_frames(Sequence& sequence, SceneRenderers& renderers, const std::vector
     }
   }
   done(frames.size() - 1, *last, last_ms);
+  return true;
 }
 
 }  // namespace inkline

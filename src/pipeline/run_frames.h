@@ -22,8 +22,9 @@ using FrameDone = std::function<void(size_t i, const FrameResult& r, double ms)>
 /// thread while this one hands frame k − 1 to done and draws frame k + 1 (Sequence::draw;
 /// the renderers are used on this thread only). The frames and the order of the calls are
 /// those of one thread; a frame whose drawing fails is reported after the frame before it
-/// is done, as on one thread.
-void run_frames(Sequence& sequence, SceneRenderers& renderers, const std::vector<int>& frames, bool draw_ahead,
+/// is done, as on one thread. Returns whether the frames were drawn ahead (draw_ahead and at
+/// least two frames).
+bool run_frames(Sequence& sequence, SceneRenderers& renderers, const std::vector<int>& frames, bool draw_ahead,
                 const FrameDone& done);
 
 }  // namespace inkline

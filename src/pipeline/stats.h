@@ -36,7 +36,7 @@ struct SequenceStats {
   int warmup_frames = 0;     // frames rendered unwritten before the first (--warmup, --hatch-preroll)
   double warmup_ms = 0.0;    // their time (before frames_ms)
   /// Whether each frame was finished on a helper thread while the next was drawn and the one
-  /// before written (render_command): then writing overlaps rendering, and
+  /// before written (run_frames): then writing overlaps rendering, and
   /// fps_without_writing is the rate had writing taken no time on the drawing thread.
   bool pipelined = false;
 };
