@@ -51,7 +51,7 @@ seams() {  # seams CASE DIR: the measure at each boundary, and their mean
 
 for c in "${cases[@]}"; do
   case "$c" in
-    dashed) variants=("--style dashed" "--style dashed --phase-settle 0.1" "--style dashed --phase-settle 0.2"
+    dashed) variants=("--style dashed" "--style dashed --phase-carry image" "--style dashed --phase-settle 0.1" "--style dashed --phase-settle 0.2"
                       "--style dashed --phase-settle 0.3")
             size=(--size 512x512) ;;
     hatch) variants=("--hatch"); size=(--size 640x480) ;;

@@ -19,6 +19,14 @@ enum class PhaseCarry : uint8_t {
   /// (the nearest point of each former path of the same mesh within search_px, similar
   /// direction either way): the pattern holds still on screen where the outline does.
   Image,
+  /// inkline's default, on top of Image: the pattern's centres (a dash's middle) drawn the
+  /// frame before are held where they were, each on the nearest line within P/8, new ones put
+  /// only where the gaps grow wide, and a line no centre reaches continues the pattern of the
+  /// nearest centre beyond its end (particles/centre_phase.h). The dashes keep their length
+  /// and their place; the gaps between them vary (from 0.75 to 1.5 periods). Image's phase
+  /// draws a line no centre is near. Non-stretching strokes with settle 0 only; otherwise
+  /// as Image.
+  Centres,
 };
 
 struct ParticleOptions {
@@ -26,9 +34,10 @@ struct ParticleOptions {
   /// frame before). Off: every frame starts each stroke's pattern anew (seeded from its first
   /// point), as before particles.
   bool coherence = true;
-  PhaseCarry carry = PhaseCarry::Image;
-  /// §4: a non-stretching stroke keeps its period on screen (arc-length coherence, §6.5.1);
-  /// a stretching one lets it vary to keep the phase of its particles (§6.5.2).
+  PhaseCarry carry = PhaseCarry::Centres;
+  /// §4: a non-stretching stroke keeps its period on screen (arc-length coherence, §6.5.1;
+  /// with Centres, its dashes keep their length and the gaps vary); a stretching one lets
+  /// the period vary to keep the phase of its particles (§6.5.2).
   bool stretching = false;
   /// §6.5.2 weight of arc-length against temporal coherence in a stretching stroke: how fast
   /// its period returns to the style's.
@@ -54,7 +63,7 @@ struct ParticleOptions {
   /// started, so that a chunk of an animation started later (--warmup, docs/distributed.md)
   /// comes to agree with an uninterrupted run: by the arithmetic alone after about
   /// ln(8) / settle frames, measured 12–48 frames at 0.3 (48 at 0.2). 0: the phases never forget
-  /// (the paper's).
+  /// (the paper's). Above 0, Centres carries as Image does (held centres never forget).
   double settle = 0.0;  // [1 / frame], in [0, 1]
   /// §7.2 "parasite" strokes: particles shorter than this are not drawn. 0 draws all.
   double min_particle_px = 0.0;  // [output px]

@@ -20,6 +20,11 @@ double Style::pattern_period_px() const {
   return 0.0;
 }
 
+double Style::pattern_centre_half_px() const {
+  if (dash_period_px > 0.0) return 0.5 * dash_on * dash_period_px;
+  return 0.25 * pattern_period_px();
+}
+
 const Style& KindStyles::for_kind(EdgeKind k) const {
   if (any(k & EdgeKind::Silhouette)) return silhouette;
   if (any(k & EdgeKind::Border)) return border;

@@ -97,6 +97,10 @@ struct Style {
   /// it has none. (A style with several keeps the first's phase; the others follow it only
   /// when their periods match.)
   double pattern_period_px() const;
+  /// Half the arc length around each of the pattern's centres (phase k × period) that is drawn
+  /// at the pattern's own pace when the centres are carried (PhaseCarry::Centres): half a
+  /// dash's on-part; a quarter period for wiggles and textures [output px].
+  double pattern_centre_half_px() const;
   /// Whether the opacity varies along the stroke (fade or texture: the stroke is cut into bands).
   bool has_bands() const { return alpha_fade > 0.0 || !texture_alpha.empty(); }
 };

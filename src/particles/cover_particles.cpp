@@ -67,7 +67,8 @@ std::vector<Particle> segment_particles(const std::vector<Segment>& segments, co
 
 ParticleCover cover_particles(const IdImage& img, const MeshGeometry& g, const Camera& cam,
                               const std::vector<FeatureEdge>& features, const PeriodOf& period_of,
-                              const ParticleOptions& opt, bool for_strokes) {
+                              const ParticleOptions& opt, bool for_strokes,
+                              const std::vector<glm::ivec4>* windows) {
   ParticleCover out;
   const int W = img.width, H = img.height;
   out.label.assign(size_t(W) * size_t(H), -1);
@@ -90,11 +91,21 @@ ParticleCover cover_particles(const IdImage& img, const MeshGeometry& g, const C
 
   std::vector<int> stack;
   std::vector<int> pixels;
-  for (int start = 0; start < W * H; ++start) {
+  // The pixels a particle may start from, row by row: the whole image, or the windows.
+  std::vector<glm::ivec4> rows{glm::ivec4(0, 0, W - 1, H - 1)};
+  if (windows) {
+    rows.clear();
+    for (const glm::ivec4& w : *windows) {
+      const glm::ivec4 c(std::max(w.x, 0), std::max(w.y, 0), std::min(w.z, W - 1), std::min(w.w, H - 1));
+      if (c.x <= c.z && c.y <= c.w) rows.push_back(c);
+    }
+  }
+  // One particle from an uncovered feature pixel: its 8-connected set.
+  auto cover_from = [&](int start) {
     const uint32_t id = img.ids[size_t(start)];
-    if (!img.is_feature(id) || out.label[size_t(start)] != -1) continue;
+    if (!img.is_feature(id) || out.label[size_t(start)] != -1) return;
     const uint32_t k = img.feature_index(id);
-    if (k >= features.size()) continue;
+    if (k >= features.size()) return;
     // The 8-connected set of pixels of this edge.
     const int32_t me = int32_t(out.particles.size());
     pixels.clear();
@@ -118,7 +129,7 @@ ParticleCover cover_particles(const IdImage& img, const MeshGeometry& g, const C
     const std::optional<EdgeOnScreen>& es = edge_on_screen(k);
     if (!es) {  // drawn, so never wholly clipped; defined all the same
       for (int p : pixels) out.label[size_t(p)] = -2;
-      continue;
+      return;
     }
     // Span: the pixel centres projected onto the edge's line.
     const glm::dvec2 d = es->p1 - es->p0;
@@ -168,10 +179,13 @@ ParticleCover cover_particles(const IdImage& img, const MeshGeometry& g, const C
       ++out.short_dropped;
       out.short_length_px += q.length();
       for (int p : pixels) out.label[size_t(p)] = -2;
-      continue;
+      return;
     }
     out.particles.push_back(std::move(q));
-  }
+  };
+  for (const glm::ivec4& r : rows)
+    for (int y = r.y; y <= r.w; ++y)
+      for (int x = r.x; x <= r.z; ++x) cover_from(y * W + x);
 
   // Labels of dropped particles were -2 while covering (so that they are not covered
   // again); they are uncovered pixels now. Then the adjacency: pixels of two particles that

@@ -31,10 +31,12 @@ using PeriodOf = std::function<double(uint32_t mesh, EdgeKind kind)>;
 /// linked into strokes, §6.4): the span reaches half a pixel beyond the outermost centres,
 /// and the particles whose pixels touch each are found (adjacent, sorted).
 /// Particles shorter than opt.min_particle_px are dropped (their pixels labelled -1). No
-/// phase is set.
+/// phase is set. windows (ID px, each x0, y0, x1, y1 inclusive): when given, only the
+/// particles with a pixel inside one of them are covered (each whole).
 ParticleCover cover_particles(const IdImage& img, const MeshGeometry& g, const Camera& cam,
                               const std::vector<FeatureEdge>& features, const PeriodOf& period_of,
-                              const ParticleOptions& opt = {}, bool for_strokes = true);
+                              const ParticleOptions& opt = {}, bool for_strokes = true,
+                              const std::vector<glm::ivec4>* windows = nullptr);
 
 /// Particles of exact visibility (no ID image): each visible segment is one, its span the
 /// segment's (the paper's particle is "a segment on the screen projection of a silhouette

@@ -27,13 +27,20 @@ struct ParticlePaths {
   size_t fast_links = 0, weighted_links = 0;  // §6.4 (particle strokes)
   size_t claimed = 0;  // particles that gave their phase to a given path (path_phase)
   size_t cut_paths = 0;  // given paths cut between runs of particles that disagree (path_phase)
+  // PhaseCarry::Centres (centre_phase): the centres on the paths the centres phased, those
+  // held from the frame before, those put in wide gaps; the paths that took on a pattern met
+  // beyond their end; the paths cut where two patterns of the frame before meet.
+  size_t centres = 0, centres_carried = 0, centres_inserted = 0, centres_joined = 0, centres_cut_paths = 0;
   double phase_change_px = 0.0;    // mean |diff| between carried and final phases [output px]
   double period_mean_px = 0.0;     // length-weighted mean of the pattern's period on screen
   double period_spread_px = 0.0;   // its length-weighted standard deviation [output px]
-  StageTimes ms;                   // particles.cover, .phase, .link, .stroke_phase
+  StageTimes ms;                   // particles.cover, .phase, .path_phase, .centre_phase, .link, .stroke_phase
 };
 
-/// previous: what the frame before handed on (empty: a first frame, every phase new).
+/// PhaseCarry::Centres (non-stretching, settle 0, given paths): the centres the frame before
+/// drew are held first (centre_phase), and the particles are covered, carried and give their
+/// phases (path_phase) only around and to the paths no centre reached. half_of: half the part
+/// of the pattern drawn at its own pace around each centre. previous: what the frame before handed on (empty: a first frame, every phase new).
 /// linked: the frame's paths from overlap correction and linking (hybrid §5), which then take
 /// their phases from the particles they pass over (path_phase) and out.paths stays empty;
 /// null: the particles are linked into strokes (§6.4), which become out.paths, each with its
@@ -43,7 +50,7 @@ struct ParticlePaths {
 ParticlePaths particle_paths(const IdImage* img, const std::vector<Segment>& segments,
                              const MeshGeometry& g, const Camera& cam,
                              const std::vector<FeatureEdge>& features, const PeriodOf& period_of,
-                             const ParticleState& previous, const ParticleOptions& opt,
+                             const PeriodOf& half_of, const ParticleState& previous, const ParticleOptions& opt,
                              std::vector<Path>* linked);
 
 }  // namespace inkline

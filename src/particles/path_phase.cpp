@@ -166,7 +166,7 @@ std::vector<Run> phase_runs(const std::vector<Knot>& knots, const std::vector<Pa
 
 PathPhaseStats path_phase(std::vector<Path>& paths, std::vector<Particle>& particles,
                           const PeriodOf& period_of, const StrokePhaseOptions& sp,
-                          const ParticleOptions& opt) {
+                          const ParticleOptions& opt, const std::vector<uint8_t>* only) {
   PathPhaseStats out;
   std::vector<uint32_t> seen(particles.size(), 0);  // stamp: 1 + the path that met it last
   std::vector<uint8_t> claimed(particles.size(), 0);
@@ -182,7 +182,7 @@ PathPhaseStats path_phase(std::vector<Path>& paths, std::vector<Particle>& parti
   for (size_t pi = 0; pi < paths.size(); ++pi) {
     Path& path = paths[pi];
     const double P = period_of(path.mesh, path.kind);
-    if (!(P > 0.0) || path.points.size() < 2) {
+    if (!(P > 0.0) || path.points.size() < 2 || (only && !(*only)[pi])) {
       split.push_back(std::move(path));
       continue;
     }

@@ -3,6 +3,7 @@
 // (Bourdev §6) give their phase to the paths overlap correction and linking made (hybrid §5),
 // so that one pipeline makes the geometry and the particles carry its pattern in time.
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "core/path.h"
@@ -29,9 +30,10 @@ struct PathPhaseStats {
 /// Non-stretching, an open path whose knots fall in runs that disagree by more than P/8 (the
 /// former paths they were drawn on had other patterns) is cut between the runs into pieces,
 /// in its place and in order, each with its own pattern: its dashes stay where each was
-/// drawn (docs/accuracy.md, "Coherence").
+/// drawn (docs/accuracy.md, "Coherence"). only (one flag per path): when given, the paths
+/// not flagged are left as they are.
 PathPhaseStats path_phase(std::vector<Path>& paths, std::vector<Particle>& particles,
                           const PeriodOf& period_of, const StrokePhaseOptions& sp,
-                          const ParticleOptions& opt = {});
+                          const ParticleOptions& opt = {}, const std::vector<uint8_t>* only = nullptr);
 
 }  // namespace inkline

@@ -84,7 +84,7 @@ PropagatedPhases carry_on_screen(std::vector<Particle>& now, const ParticleState
 PropagatedPhases propagate_phase(ParticleCover& cover, const IdImage* id_image,
                                  const ParticleState& previous, const ParticleOptions& opt) {
   std::vector<Particle>& now = cover.particles;
-  if (opt.carry == PhaseCarry::Image) return carry_on_screen(now, previous, opt);
+  if (opt.carry != PhaseCarry::Edge) return carry_on_screen(now, previous, opt);  // Image, Centres
   PropagatedPhases out;
 
   // Edges drawn now keep their own phase.

@@ -6,6 +6,7 @@
 // segments of each cell in one array (compressed rows), in the order they were added.
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -29,19 +30,25 @@ class SegmentGrid {
     cell_ = std::max(cell, std::sqrt(size.x * size.y / most_cells));
     nx_ = int(std::min(most_cells, std::floor(size.x / cell_))) + 1;
     ny_ = int(std::min(most_cells, std::floor(size.y / cell_))) + 1;
-    std::vector<std::pair<uint32_t, uint32_t>> in;  // (cell, segment)
+    // Each segment's cells (without repeats), then a counting sort by cell: within a cell,
+    // the segments in the order they were added.
+    std::vector<uint32_t> cells, first(a.size() + 1, 0);
     for (uint32_t i = 0; i < a.size(); ++i) {
+      const size_t from = cells.size();
       const double steps = std::min(most_cells, std::ceil(glm::length(b[i] - a[i]) / cell_));
       const int n = 1 + int(steps);
-      for (int k = 0; k <= n; ++k) in.emplace_back(index(a[i] + (b[i] - a[i]) * (double(k) / n)), i);
+      for (int k = 0; k <= n; ++k) cells.push_back(index(a[i] + (b[i] - a[i]) * (double(k) / n)));
+      std::sort(cells.begin() + ptrdiff_t(from), cells.end());
+      cells.erase(std::unique(cells.begin() + ptrdiff_t(from), cells.end()), cells.end());
+      first[i + 1] = uint32_t(cells.size());
     }
-    std::sort(in.begin(), in.end());
-    in.erase(std::unique(in.begin(), in.end()), in.end());
     start_.assign(size_t(nx_) * size_t(ny_) + 1, 0);
-    for (const auto& e : in) ++start_[e.first + 1];
+    for (uint32_t c : cells) ++start_[c + 1];
     for (size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
-    items_.reserve(in.size());
-    for (const auto& e : in) items_.push_back(e.second);
+    items_.resize(cells.size());
+    std::vector<uint32_t> fill(start_.begin(), start_.end() - 1);
+    for (uint32_t i = 0; i < a.size(); ++i)
+      for (uint32_t k = first[i]; k < first[i + 1]; ++k) items_[fill[cells[k]]++] = i;
   }
 
   /// Calls f(segment) for every segment in the 3 × 3 cells around p (a segment may come

@@ -18,8 +18,10 @@ struct FrameState {
   std::optional<StyleFrame> first_cues;
   /// Whether the frame is one of a sequence (the only frames that carry phases).
   bool sequence = false;
-  /// The silhouette particles of the frame before, with their phases (Bourdev §6): what
-  /// periodic strokes keep their phase from. Empty for a sequence's first frame.
+  /// The silhouette particles of the frame before, with their phases (Bourdev §6), and the
+  /// periodic paths it drew, whose dashes' centres the next frame holds
+  /// (particles/centre_phase.h): what periodic strokes keep their phase from. Empty for a
+  /// sequence's first frame.
   ParticleState particles;
   std::vector<uint32_t> silhouette_edges;  // last frame's silhouette edges (randomized detection's start)
   /// The hatching strokes list of the frame before (pen-and-ink §4), each anchored to the

@@ -41,6 +41,11 @@ PeriodOf period_of(const StyleOptions& style) {
   return [&style](uint32_t mesh, EdgeKind kind) { return style.style_for(mesh, kind).pattern_period_px(); };
 }
 
+// Half the part drawn at the pattern's own pace around each of its centres.
+PeriodOf centre_half_of(const StyleOptions& style) {
+  return [&style](uint32_t mesh, EdgeKind kind) { return style.style_for(mesh, kind).pattern_centre_half_px(); };
+}
+
 void add_particle_counts(FrameStats& st, const ParticlePaths& pp) {
   const double n = double(pp.particles);
   st.add_count("particles.count", n);
@@ -54,6 +59,12 @@ void add_particle_counts(FrameStats& st, const ParticlePaths& pp) {
   st.add_count("particles.short_length_px", pp.short_length_px);
   st.add_count("particles.claimed", double(pp.claimed));
   st.add_count("particles.cut_paths", double(pp.cut_paths));
+  st.add_count("particles.centres", double(pp.centres));
+  st.add_count("particles.centres_held", pp.centres > 0 ? double(pp.centres_carried) / double(pp.centres) : 0.0);
+  st.add_count("particles.centres_carried", double(pp.centres_carried));
+  st.add_count("particles.centres_inserted", double(pp.centres_inserted));
+  st.add_count("particles.centres_joined", double(pp.centres_joined));
+  st.add_count("particles.centres_cut_paths", double(pp.centres_cut_paths));
   st.add_count("particles.links_fast", double(pp.fast_links));
   st.add_count("particles.links_weighted", double(pp.weighted_links));
 }
@@ -185,7 +196,7 @@ FrameResult finish_frame(const MeshGeometry& g, const Camera& cam, const FrameOp
   out.state.particles = {};
   if (particle_strokes || coherent) {  // Bourdev §6: particles, phases
     ParticlePaths pp = particle_paths(has_ids ? &id_image : nullptr, visible.segments, g, cam,
-                                      detected.features, period_of(opt.style),
+                                      detected.features, period_of(opt.style), centre_half_of(opt.style),
                                       coherent ? state.particles : ParticleState{}, opt.particles,
                                       particle_strokes ? nullptr : &linked.paths);
     st.add_ms(pp.ms);

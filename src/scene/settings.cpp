@@ -524,16 +524,24 @@ std::vector<Setting<Scene>> make_scene_settings() {
                         [](auto& s) -> auto& { return s.frame.particles.coherence; },
                         [](const string& w) { return w == "on"; },
                         [](bool on) { return on ? "on" : "off"; }));
-  t.push_back(choice<S>({"animation", "phase-carry", "--phase-carry", kAnimation}, {"image", "edge"},
-                        "coherent strokes: image: each particle takes the phase drawn nearest to it "
-                        "the frame before (the pattern holds still on screen); edge: the paper's, "
-                        "the phase stays on its mesh edge (the pattern moves with the surface)",
+  t.push_back(choice<S>({"animation", "phase-carry", "--phase-carry", kAnimation}, {"centres", "image", "edge"},
+                        "coherent strokes: centres: each dash (each centre of the pattern) drawn "
+                        "the frame before stays where it was on the nearest line, and new ones fill "
+                        "the gaps (the spacing varies, not the dashes); image: each particle takes "
+                        "the phase drawn nearest to it the frame before (the pattern holds still on "
+                        "screen at one period); edge: the paper's, the phase stays on its mesh edge "
+                        "(the pattern moves with the surface)",
                         [](auto& s) -> auto& { return s.frame.particles.carry; },
-                        [](const string& w) { return w == "edge" ? PhaseCarry::Edge : PhaseCarry::Image; },
-                        [](PhaseCarry c) { return c == PhaseCarry::Edge ? "edge" : "image"; }));
+                        [](const string& w) {
+                          return w == "edge" ? PhaseCarry::Edge : w == "image" ? PhaseCarry::Image : PhaseCarry::Centres;
+                        },
+                        [](PhaseCarry c) {
+                          return c == PhaseCarry::Edge ? "edge" : c == PhaseCarry::Image ? "image" : "centres";
+                        }));
   t.push_back(choice<S>({"animation", "stretching", "--stretching", kAnimation}, {"on", "off"},
                         "off: a periodic stroke keeps its period on screen (arc-length "
-                        "coherence); on: its period stretches to keep its phases in place "
+                        "coherence; with --phase-carry centres its dashes keep their length and "
+                        "the gaps vary); on: its period stretches to keep its phases in place "
                         "(temporal coherence), returning to the style's at the elasticity's pace",
                         [](auto& s) -> auto& { return s.frame.particles.stretching; },
                         [](const string& w) { return w == "on"; },
@@ -548,7 +556,8 @@ std::vector<Setting<Scene>> make_scene_settings() {
                         "toward the pattern started at its path's beginning, so that a run started "
                         "later (--warmup) comes to agree with an uninterrupted one (0.3 within "
                         "12-48 frames, docs/distributed.md); 0: the phases never forget where the "
-                        "run started",
+                        "run started. Above 0, --phase-carry centres carries as image does (held "
+                        "centres never forget)",
                         [](auto& s) -> auto& { return s.frame.particles.settle; }));
   t.push_back(number<S>({"animation", "min-particle", "--min-particle", kAnimation}, px1000, "px",
                         "coherent periodic strokes: silhouette particles shorter than this are "

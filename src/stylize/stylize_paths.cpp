@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <initializer_list>
+#include <optional>
 
 #include "core/math.h"
 #include "core/random.h"
@@ -157,6 +158,62 @@ std::vector<std::pair<size_t, size_t>> split_dashes(std::vector<glm::dvec2>& p, 
     else pieces.emplace_back(i - 1, i);
   }
   return pieces;
+}
+
+// The dash array of a line whose every dash runs at the pattern's own pace (each on-part as
+// long in arc length as in phase; the gaps may differ, PhaseCarry::Centres): every dash and
+// gap listed, so that the file holds where each dash is. sp: arc length at each vertex, phi
+// the phase there (increasing; a closed line's last vertex is its first again). Returns the
+// array and its offset, or nothing when an on-part is stretched or no dash meets the line.
+struct ListedDashes {
+  std::vector<double> dash;
+  double offset = 0.0;
+};
+std::optional<ListedDashes> listed_dashes(const std::vector<double>& sp, const std::vector<double>& phi,
+                                          double period, double on, bool closed) {
+  const double L = sp.back(), h = on * period * 0.5, P = period;
+  const double phi0 = phi.front(), phi1 = phi.back(), turn = phi1 - phi0;
+  if (!(L > 0.0) || !(turn > 0.0)) return std::nullopt;
+  // Arc length at phase x: inside, along the line; outside, at the pattern's pace (a closed
+  // line: round the ring).
+  auto arc_at = [&](double x) {
+    if (closed) {
+      const double laps = std::floor((x - phi0) / turn);
+      x -= laps * turn;
+      const size_t j = size_t(std::upper_bound(phi.begin(), phi.end(), x) - phi.begin());
+      const size_t i = std::clamp<size_t>(j, 1, phi.size() - 1);
+      const double f = (x - phi[i - 1]) / (phi[i] - phi[i - 1]);
+      return laps * L + sp[i - 1] + (sp[i] - sp[i - 1]) * std::clamp(f, 0.0, 1.0);
+    }
+    if (x <= phi0) return x - phi0;
+    if (x >= phi1) return L + (x - phi1);
+    const size_t i = size_t(std::upper_bound(phi.begin(), phi.end(), x) - phi.begin());
+    const double f = (x - phi[i - 1]) / (phi[i] - phi[i - 1]);
+    return sp[i - 1] + (sp[i] - sp[i - 1]) * std::clamp(f, 0.0, 1.0);
+  };
+  const double pace_tol = tol::kSamePhasePx * std::max(1.0, L);
+  std::vector<double> centres;
+  const double first = closed ? std::ceil(phi0 / P) : std::ceil((phi0 - h) / P);
+  for (double k = first; closed ? k * P < phi0 + turn : k * P <= phi1 + h; k += 1.0) {
+    // The part of the on-interval the line holds must run at the pattern's pace.
+    const double lo = closed ? k * P - h : std::max(k * P - h, phi0);
+    const double hi = closed ? k * P + h : std::min(k * P + h, phi1);
+    if (!(hi > lo)) continue;
+    if (std::abs((arc_at(hi) - arc_at(lo)) - (hi - lo)) > pace_tol) return std::nullopt;
+    centres.push_back(lo > k * P - h ? arc_at(hi) - h : arc_at(lo) + h);
+  }
+  if (centres.empty()) return std::nullopt;
+  ListedDashes out;
+  for (size_t i = 0; i < centres.size(); ++i) {
+    const double next = i + 1 < centres.size() ? centres[i + 1] : closed ? centres[0] + L : L + P + 2.0 * h;
+    out.dash.push_back(2.0 * h);
+    out.dash.push_back(std::max(0.0, next - centres[i] - 2.0 * h));
+  }
+  double total = 0.0;
+  for (double v : out.dash) total += v;
+  out.offset = h - centres[0];  // the pattern begins at the first dash's start
+  out.offset -= std::floor(out.offset / total) * total;
+  return out;
 }
 
 // Bands of a repeating texture: cuts the line at every multiple of step of the phase and
@@ -379,6 +436,20 @@ void stylize_path(const Path& path, const Style& style, const MeshCue* cue,
       st.points = std::move(p);
       out.push_back(std::move(st));
       return;
+    }
+    // Dashes at the pattern's pace, their gaps not (PhaseCarry::Centres): every dash listed.
+    if (style.dash_period_px > 0.0 && !smooth && !banded) {
+      const std::vector<double> sp = arc_lengths(p);
+      if (const auto listed = listed_dashes(sp, phi, style.dash_period_px, style.dash_on, closed)) {
+        Stroke st = proto;
+        st.dash = listed->dash;
+        st.dash_offset = listed->offset;
+        st.closed = closed;
+        if (closed) p.pop_back();
+        st.points = std::move(p);
+        out.push_back(std::move(st));
+        return;
+      }
     }
     if (style.dash_period_px > 0.0) {  // each dash its own stroke; opacity by where it lies
       const auto pieces = split_dashes(p, none, phi, style.dash_period_px, style.dash_on);

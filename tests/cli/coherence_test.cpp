@@ -105,25 +105,46 @@ TEST(coherence, the_triceratops_turntable_crawls_far_less_than_without) {
     ASSERT_EQ(r.code, 0) << r.output;
   }
   const double on = mean(jumped(dir, "on-", 20)), off = mean(jumped(dir, "off-", 20));
-  // Measured (docs/accuracy.md, "Coherence"): 0.111 on, 0.78 off.
-  EXPECT_LE(on, 0.12);
+  // Measured (docs/accuracy.md, "Coherence"): 0.023 on, 0.78 off; the goal: a
+  // quarter of Freestyle's 0.103.
+  EXPECT_LE(on, 0.03);
   EXPECT_LE(on, 0.25 * off);
   // The stats say where the phases came from.
   const std::string stats = test::slurp(dir + "/on.json");
-  for (const char* key : {"\"particles\"", "\"phase_from_previous\"", "\"phase_change_px\"", "\"spread\"", "\"cut_paths\""})
+  for (const char* key : {"\"particles\"", "\"phase_from_previous\"", "\"phase_change_px\"", "\"spread\"", "\"cut_paths\"",
+                          "\"centres_held\"", "\"centres_carried\"", "\"centres_inserted\"",
+                          "\"centres_joined\"", "\"centres_cut_paths\""})
     EXPECT_NE(stats.find(key), std::string::npos) << key;
 }
 
-TEST(coherence, non_stretching_dashes_keep_their_period_through_a_zoom) {
+TEST(coherence, non_stretching_dashes_keep_their_length_and_when_asked_their_period_through_a_zoom) {
   if (!fs::exists(kTriceratops)) GTEST_SKIP() << "run samples/fetch-meshes.sh";
   const std::string dir = test::fresh_dir("coherence-zoom");
-  const auto r = run_inkline("render " + kTriceratops + kTurntable + " --zoom 2 --frames 1-12 --style dashed -o z-####.svg", dir);
-  ASSERT_EQ(r.code, 0) << r.output;
-  for (int k = 1; k <= 12; ++k) {
-    // Every dash is half the period long on screen, whatever the zoom (within 1 %).
-    const std::vector<double> lengths = test::dash_lengths(test::frame_file(dir, "z-", k));
-    ASSERT_GT(lengths.size(), 20u) << "frame " << k;
-    for (double len : lengths) EXPECT_NEAR(len, 8.0, 0.08) << "frame " << k;
+  const std::string zoom = "render " + kTriceratops + kTurntable + " --zoom 2 --frames 1-12 --style dashed ";
+  for (const char* carry : {"centres", "image"}) {
+    SCOPED_TRACE(carry);
+    const std::string prefix = std::string(carry) + "-";
+    const auto r = run_inkline(zoom + "--phase-carry " + carry + " -o " + prefix + "####.svg", dir);
+    ASSERT_EQ(r.code, 0) << r.output;
+    for (int k = 1; k <= 12; ++k) {
+      // Every dash is half the period long on screen, whatever the zoom (within 1 %).
+      const std::string file = test::frame_file(dir, prefix, k);
+      const std::vector<double> lengths = test::dash_lengths(file);
+      ASSERT_GT(lengths.size(), 20u) << "frame " << k;
+      for (double len : lengths) EXPECT_NEAR(len, 8.0, 0.08) << "frame " << k;
+      // The period: image carrying keeps it (within 1 %); held centres let the gaps vary
+      // from 0.75 to 1.5 periods (particles/centre_phase.h), never more, never less.
+      const std::vector<double> spacings = test::dash_spacings(file);
+      ASSERT_GT(spacings.size(), 10u) << "frame " << k;
+      for (double d : spacings) {
+        if (std::string(carry) == "image") {
+          EXPECT_NEAR(d, 16.0, 0.16) << "frame " << k;
+        } else {
+          EXPECT_GE(d, 12.0 - 0.05) << "frame " << k;
+          EXPECT_LT(d, 24.0 + 0.05) << "frame " << k;
+        }
+      }
+    }
   }
 }
 

@@ -52,7 +52,12 @@ TEST(run_frames, drawn_ahead_hands_on_the_frames_of_one_thread_in_order) {
     const std::vector<Particle>& q = two[i].state.particles.particles;
     ASSERT_EQ(p.size(), q.size()) << i;
     for (size_t j = 0; j < p.size(); ++j) EXPECT_EQ(p[j].phase, q[j].phase) << i << " " << j;
+    // The phases carried to the next frame: the paths' (held centres, particles/centre_phase.h).
+    const std::vector<Path>& a = one[i].state.particles.paths;
+    const std::vector<Path>& b = two[i].state.particles.paths;
+    ASSERT_EQ(a.size(), b.size()) << i;
+    for (size_t j = 0; j < a.size(); ++j) EXPECT_EQ(a[j].phase, b[j].phase) << i << " " << j;
   }
   EXPECT_GT(one.back().state.hatch.size(), 20u);
-  EXPECT_GT(one.back().state.particles.particles.size(), 20u);
+  EXPECT_GT(one.back().state.particles.paths.size(), 10u);
 }

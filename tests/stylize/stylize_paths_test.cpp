@@ -249,6 +249,42 @@ TEST(stylize_path, dashes_are_one_path_with_the_phase_in_its_offset) {
   EXPECT_DOUBLE_EQ(again[0].dash_offset, 7.0);
 }
 
+TEST(stylize_path, dashes_at_the_patterns_pace_with_uneven_gaps_list_every_dash_and_gap) {
+  // Held centres (PhaseCarry::Centres) at 10 and 40: the phase runs at the pattern's pace
+  // within 4 px of each and beyond, the 22 px gap between takes up the spacing.
+  Style s = style_preset("dashed").silhouette;
+  Path p = line_path({{0, 0}, {6, 0}, {14, 0}, {36, 0}, {44, 0}, {60, 0}});
+  p.phase = {10.0, 12.0, 20.0, 28.0, 36.0, 52.0};
+  std::vector<Stroke> out;
+  stylize_path(p, s, nullptr, nullptr, false, out);
+  ASSERT_EQ(out.size(), 1u);
+  // Dashes centred at 10, 40 and 56 (phase 48, one period on); the last gap runs past the end.
+  ASSERT_EQ(out[0].dash.size(), 6u);
+  const std::vector<double> want = {8, 22, 8, 8, 8, 20};
+  for (size_t i = 0; i < want.size(); ++i) EXPECT_NEAR(out[0].dash[i], want[i], 1e-9) << i;
+  // The pattern starts at the first dash's start, 6 px into the line: offset 74 − 6.
+  EXPECT_NEAR(out[0].dash_offset, 68.0, 1e-9);
+  EXPECT_EQ(out[0].points.size(), p.points.size());
+}
+
+TEST(stylize_path, a_ring_of_dashes_at_the_patterns_pace_lists_one_lap) {
+  // A 160 px ring with centres every 16 px from s = 8 to 136, and one gap of 24 px round its
+  // return (the phase runs at the pattern's pace but from s = 140 to 164, past the start).
+  Style s = style_preset("dashed").silhouette;
+  Path p = line_path({{0, 0}, {4, 0}, {40, 0}, {40, 40}, {0, 40}, {0, 20}}, true);
+  p.phase = {4.0 + 20.0 / 3.0, 12.0, 48.0, 88.0, 128.0, 148.0, 148.0 + 20.0 / 3.0};
+  std::vector<Stroke> out;
+  stylize_path(p, s, nullptr, nullptr, false, out);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_TRUE(out[0].closed);
+  std::vector<double> want;
+  for (int k = 0; k < 8; ++k) want.insert(want.end(), {8.0, 8.0});
+  want.insert(want.end(), {8.0, 24.0});  // the lap: 160 px
+  ASSERT_EQ(out[0].dash.size(), want.size());
+  for (size_t i = 0; i < want.size(); ++i) EXPECT_NEAR(out[0].dash[i], want[i], 1e-9) << i;
+  EXPECT_NEAR(out[0].dash_offset, 156.0, 1e-9);  // the first dash starts at s = 4
+}
+
 TEST(stylize_path, stretching_dashes_are_each_their_own_path_at_their_phase) {
   Style s = style_preset("dashed").silhouette;
   Path p = line_path({{0, 0}, {40, 0}, {80, 0}});

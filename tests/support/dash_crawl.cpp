@@ -136,6 +136,17 @@ std::vector<double> dash_lengths(const std::string& svg_file) {
   return out;
 }
 
+std::vector<double> dash_spacings(const std::string& svg_file) {
+  std::vector<double> out;
+  for (const DashedLine& d : dashed_lines(svg_file)) {
+    if (d.dash.empty()) continue;
+    std::vector<double> at;
+    each_dash_of(d, [&](glm::dvec2, double c, double) { at.push_back(c); });
+    for (size_t i = 1; i < at.size(); ++i) out.push_back(at[i] - at[i - 1]);
+  }
+  return out;
+}
+
 JumpCauses jump_causes(const std::string& before_svg, const std::string& next_svg, double radius_px) {
   JumpCauses out;
   const std::vector<glm::dvec2> before = dash_centres(before_svg);

@@ -21,6 +21,10 @@ std::vector<glm::dvec2> dash_centres(const std::string& svg_file);
 /// path's arc length.
 std::vector<double> dash_lengths(const std::string& svg_file);
 
+/// The arc length between each two successive dash centres of a path with a dash array
+/// (both counted, in the sense of dash_centres) [px]: the pattern's period where it is one.
+std::vector<double> dash_spacings(const std::string& svg_file);
+
 /// The jumped share of frame k+1 against frame k: the share of `next`'s centres farther than
 /// `radius_px` from every centre of `before` (0 when next is empty).
 double jumped_share(const std::vector<glm::dvec2>& before, const std::vector<glm::dvec2>& next,
