@@ -298,6 +298,15 @@ TEST(plot, dashes_follow_svgs_pattern_and_offset) {
   EXPECT_EQ(d[3], (Polyline{{10, 7}, {10, 10}}));
 }
 
+TEST(plot, dashes_listed_one_by_one_are_cut_where_the_file_draws_them) {
+  // Held dashes (docs/styles.md): every dash and gap listed, the last gap past the end.
+  const auto d = plot::cut_dashes({{0, 0}, {40, 0}}, {8, 4, 8, 10, 8, 30}, 6.0);
+  ASSERT_EQ(d.size(), 3u);  // 6 into the first dash: 0-2, 6-14, 24-32
+  EXPECT_EQ(d[0], (Polyline{{0, 0}, {2, 0}}));
+  EXPECT_EQ(d[1], (Polyline{{6, 0}, {14, 0}}));
+  EXPECT_EQ(d[2], (Polyline{{24, 0}, {32, 0}}));
+}
+
 TEST(plot, huge_coordinates_and_dots_have_a_defined_result) {
   Frame f;
   Layer l = make_layer(LayerKind::Lines, "lines");
