@@ -1,9 +1,11 @@
 #pragma once
 // Small math every stage shares, defined once: π and angle conversions, the distance from a
-// point to a segment, and points of a cubic Bézier. glm and std only.
+// point to a segment, arc lengths along a polyline, and points of a cubic Bézier. glm and std
+// only.
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -21,6 +23,13 @@ constexpr double degrees(double rad) { return rad * 180.0 / kPi; }
 /// near 0 and 180, where acos of a normalised dot is not).
 inline double angle_between_deg(glm::dvec2 u, glm::dvec2 v) {
   return degrees(std::atan2(std::fabs(u.x * v.y - u.y * v.x), glm::dot(u, v)));
+}
+
+/// The arc length at each point of a polyline, from 0 at the first.
+inline std::vector<double> arc_lengths(const std::vector<glm::dvec2>& points) {
+  std::vector<double> s(points.size(), 0.0);
+  for (size_t i = 1; i < points.size(); ++i) s[i] = s[i - 1] + glm::length(points[i] - points[i - 1]);
+  return s;
 }
 
 inline double nearest_on_segment(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b) {

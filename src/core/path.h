@@ -22,15 +22,19 @@ struct Path {
   std::vector<double> phase;
 };
 
-/// Each path's points as a polyline, a closed one back to its first point: what is drawn, for
-/// the comparisons of inkline diff (diff_polylines) and the accuracy measures.
+/// A path's points as a polyline, a closed one back to its first point: what is drawn.
+inline std::vector<glm::dvec2> path_polyline(const Path& p) {
+  std::vector<glm::dvec2> q = p.points;
+  if (p.closed && p.points.size() > 2) q.push_back(p.points.front());
+  return q;
+}
+
+/// Each path's polyline (path_polyline), for the comparisons of inkline diff (diff_polylines)
+/// and the accuracy measures.
 inline std::vector<std::vector<glm::dvec2>> path_polylines(const std::vector<Path>& paths) {
   std::vector<std::vector<glm::dvec2>> out;
   out.reserve(paths.size());
-  for (const Path& p : paths) {
-    out.push_back(p.points);
-    if (p.closed && p.points.size() > 2) out.back().push_back(p.points.front());
-  }
+  for (const Path& p : paths) out.push_back(path_polyline(p));
   return out;
 }
 

@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <limits>
 
+#include "core/limits.h"
+#include "core/math.h"
 #include "particles/segment_grid.h"
 
 namespace inkline {
@@ -32,7 +34,7 @@ constexpr double kSameDashShare = 0.125;  // [1]
 /// Pieces a path is cut into where two former patterns meet are at least this long.
 constexpr double kMinPiecePx = 2.0;  // [output px]
 /// Patterns of a shorter period are left to the particles (a centre per half pixel or less).
-constexpr double kMinPeriodPx = 0.5;  // [output px], limits::kMinDashPeriodPx
+constexpr double kMinPeriodPx = limits::kMinDashPeriodPx;  // [output px]
 /// Two arc lengths closer than this are one vertex.
 constexpr double kSameArcPx = 1e-9;  // [output px]
 
@@ -71,13 +73,6 @@ struct Reach {
   double s_beyond;  // the centre's projection on the line the end segment reaches on
 };
 
-// The polyline of a path as drawn: a closed one back to its first point.
-std::vector<glm::dvec2> drawn(const Path& path) {
-  std::vector<glm::dvec2> q = path.points;
-  if (path.closed && q.size() > 2) q.push_back(q.front());
-  return q;
-}
-
 // The point at arc length x along q (s: its arc lengths), clamped to its ends.
 glm::dvec2 point_on(const std::vector<glm::dvec2>& q, const std::vector<double>& s, double x) {
   const size_t j = std::clamp<size_t>(size_t(std::upper_bound(s.begin(), s.end(), x) - s.begin()), 1, s.size() - 1);
@@ -97,16 +92,10 @@ glm::dvec2 outward(const std::vector<glm::dvec2>& q, bool at_last) {
   return glm::dvec2(0.0);
 }
 
-std::vector<double> arc(const std::vector<glm::dvec2>& q) {
-  std::vector<double> s(q.size(), 0.0);
-  for (size_t i = 1; i < q.size(); ++i) s[i] = s[i - 1] + glm::length(q[i] - q[i - 1]);
-  return s;
-}
-
 // A path as drawn, with its arc lengths.
 struct Line {
-  std::vector<glm::dvec2> q;  // drawn(path)
-  std::vector<double> s;      // arc(q)
+  std::vector<glm::dvec2> q;  // path_polyline(path)
+  std::vector<double> s;      // arc_lengths(q)
   double length() const { return s.empty() ? 0.0 : s.back(); }
 };
 
@@ -191,7 +180,7 @@ void set_phase(Path& path, const Line& line, const std::vector<double>& c, doubl
 std::vector<PatternCentre> pattern_centres(const Path& path, double P) {
   std::vector<PatternCentre> out;
   if (!(P > 0.0) || path.phase.empty()) return out;
-  const std::vector<glm::dvec2> q = drawn(path);
+  const std::vector<glm::dvec2> q = path_polyline(path);
   if (q.size() < 2 || path.phase.size() != q.size()) return out;
   for (size_t j = 0; j + 1 < q.size(); ++j) {
     const double a = path.phase[j], b = path.phase[j + 1];
@@ -207,39 +196,41 @@ std::vector<PatternCentre> pattern_centres(const Path& path, double P) {
 
 namespace {
 
-// This frame's periodic paths (Path::phase set, period > 0), segment by segment, and each
-// path's length (0 for the others).
-struct Pieces {
-  std::vector<Piece> pieces;
-  std::vector<double> lengths;
-};
-Pieces periodic_pieces(const std::vector<Path>& paths, const PeriodOf& period_of) {
-  Pieces out;
-  out.lengths.assign(paths.size(), 0.0);
-  for (uint32_t i = 0; i < paths.size(); ++i) {
-    const Path& path = paths[i];
-    if (path.points.size() < 2 || !(period_of(path.mesh, path.kind) > 0.0)) continue;
-    const std::vector<glm::dvec2> q = drawn(path);
-    const std::vector<double> s = arc(q);
-    out.lengths[i] = s.back();
+// Each periodic path (period > 0, 2 points or more) as drawn; the others' lines are empty.
+std::vector<Line> periodic_lines(const std::vector<Path>& paths, const PeriodOf& period_of) {
+  std::vector<Line> out(paths.size());
+  for (size_t i = 0; i < paths.size(); ++i)
+    if (paths[i].points.size() >= 2 && period_of(paths[i].mesh, paths[i].kind) > 0.0) {
+      out[i].q = path_polyline(paths[i]);
+      out[i].s = arc_lengths(out[i].q);
+    }
+  return out;
+}
+
+// The periodic paths segment by segment (those of non-zero length), for the grid.
+std::vector<Piece> line_pieces(const std::vector<Path>& paths, const std::vector<Line>& lines) {
+  std::vector<Piece> out;
+  for (uint32_t i = 0; i < lines.size(); ++i) {
+    const std::vector<glm::dvec2>& q = lines[i].q;
+    const std::vector<double>& s = lines[i].s;
+    const bool open = !paths[i].closed;
     for (size_t j = 0; j + 1 < q.size(); ++j)
-      if (s[j + 1] > s[j])
-        out.pieces.push_back({i, s[j], q[j], q[j + 1], !path.closed && j == 0, !path.closed && j + 2 == q.size()});
+      if (s[j + 1] > s[j]) out.push_back({i, s[j], q[j], q[j + 1], open && j == 0, open && j + 2 == q.size()});
   }
   return out;
 }
 
 // Every centre of the frame before, onto the paths of its mesh and period within reach,
 // each path at its nearest point: the claims on each path.
-std::vector<std::vector<Claim>> claim_centres(const std::vector<Path>& paths, const Pieces& pc,
+std::vector<std::vector<Claim>> claim_centres(const std::vector<Path>& paths, const std::vector<Piece>& pieces,
                                               const std::vector<Mark>& old, const PeriodOf& period_of,
                                               const ParticleOptions& opt) {
-  std::vector<glm::dvec2> a(pc.pieces.size()), b(pc.pieces.size());
-  for (size_t i = 0; i < pc.pieces.size(); ++i) a[i] = pc.pieces[i].a, b[i] = pc.pieces[i].b;
+  std::vector<glm::dvec2> a(pieces.size()), b(pieces.size());
+  for (size_t i = 0; i < pieces.size(); ++i) a[i] = pieces[i].a, b[i] = pieces[i].b;
   double longest_period = 0.0;
   for (const Mark& c : old) longest_period = std::max(longest_period, c.period);
   const SegmentGrid grid(a, b, kReachShare * longest_period);  // a cell: the farthest reach
-  const double min_cos = std::cos(opt.similar_direction_deg * M_PI / 180.0);
+  const double min_cos = std::cos(radians(opt.similar_direction_deg));
   std::vector<std::vector<Claim>> claims(paths.size());
   std::vector<Reach> near;
   for (const Mark& c : old) {
@@ -247,7 +238,7 @@ std::vector<std::vector<Claim>> claim_centres(const std::vector<Path>& paths, co
     const double reach = kReachShare * P;
     near.clear();
     grid.near(c.p, [&](uint32_t k) {
-      const Piece& piece = pc.pieces[k];
+      const Piece& piece = pieces[k];
       const Path& path = paths[piece.path];
       if (path.mesh != c.mesh || period_of(path.mesh, path.kind) != P) return;
       const glm::dvec2 d = piece.b - piece.a;
@@ -294,11 +285,13 @@ std::vector<std::vector<Claim>> claim_centres(const std::vector<Path>& paths, co
 // that both are kept: the line in parts, each with the pattern the frame before drew on it,
 // where the two patterns meet one short gap or one longer dash (two that overlap), as the
 // frame before drew it (as path_phase cuts a path between particles that disagree). The pieces replace the
-// path in place and in order, with its claims. Returns how many paths were cut.
+// path in place and in order, with its claims and lines. Returns how many paths were cut.
 template <class Spacing>
-size_t cut_where_patterns_meet(std::vector<Path>& paths, std::vector<std::vector<Claim>>& claims,
-                               const PeriodOf& period_of, Spacing min_spacing) {
+size_t cut_where_patterns_meet(std::vector<Path>& paths, std::vector<Line>& lines,
+                               std::vector<std::vector<Claim>>& claims, const PeriodOf& period_of,
+                               Spacing min_spacing) {
   std::vector<Path> out_paths;
+  std::vector<Line> out_lines;
   std::vector<std::vector<Claim>> out_claims;
   size_t cut_paths = 0;
   for (uint32_t i = 0; i < paths.size(); ++i) {
@@ -306,8 +299,8 @@ size_t cut_where_patterns_meet(std::vector<Path>& paths, std::vector<std::vector
     std::vector<Claim>& cl = claims[i];
     std::vector<double> cuts;
     if (!path.closed && cl.size() >= 2) {
-      const std::vector<glm::dvec2> q = drawn(path);
-      const std::vector<double> S = arc(q);
+      const std::vector<glm::dvec2>& q = lines[i].q;
+      const std::vector<double>& S = lines[i].s;
       const double L = S.back(), spacing = min_spacing(path);
       const double same_dash = kSameDashShare * period_of(path.mesh, path.kind);
       std::sort(cl.begin(), cl.end(), [](const Claim& x, const Claim& y) { return x.s < y.s; });
@@ -351,7 +344,10 @@ size_t cut_where_patterns_meet(std::vector<Path>& paths, std::vector<std::vector
             x.path = uint32_t(out_paths.size());
             mine.push_back(x);
           }
+          Line line{path_polyline(piece), {}};
+          line.s = arc_lengths(line.q);
           out_paths.push_back(std::move(piece));
+          out_lines.push_back(std::move(line));
           out_claims.push_back(std::move(mine));
         }
         continue;
@@ -359,9 +355,11 @@ size_t cut_where_patterns_meet(std::vector<Path>& paths, std::vector<std::vector
     }
     for (Claim& x : cl) x.path = uint32_t(out_paths.size());
     out_paths.push_back(std::move(path));
+    out_lines.push_back(std::move(lines[i]));
     out_claims.push_back(std::move(cl));
   }
   paths = std::move(out_paths);
+  lines = std::move(out_lines);
   claims = std::move(out_claims);
   return cut_paths;
 }
@@ -441,27 +439,22 @@ CentrePhaseStats centre_phase(std::vector<Path>& paths, const std::vector<Path>&
     const double P = style_period(mesh, kind);
     return P >= kMinPeriodPx ? P : 0.0;
   };
-  const Pieces pc = periodic_pieces(paths, period_of);
-  if (pc.pieces.empty() || before.empty()) return stats;
+  std::vector<Line> lines = periodic_lines(paths, period_of);
+  const std::vector<Piece> pieces = line_pieces(paths, lines);
+  if (pieces.empty() || before.empty()) return stats;
   std::vector<Mark> old;  // the centres of the frame before, each with the path that drew it
   for (uint32_t o = 0; o < before.size(); ++o) {
     const double P = period_of(before[o].mesh, before[o].kind);
     for (const PatternCentre& c : pattern_centres(before[o], P)) old.push_back({c.p, before[o].mesh, P, o, c.dir});
   }
-  std::vector<std::vector<Claim>> claims = claim_centres(paths, pc, old, period_of, opt);
+  std::vector<std::vector<Claim>> claims = claim_centres(paths, pieces, old, period_of, opt);
   auto half = [&](const Path& path) {
     return std::max(0.0, std::min(half_of(path.mesh, path.kind), 0.5 * period_of(path.mesh, path.kind) - kMinGapPx));
   };
   auto min_spacing = [&](const Path& path) {
     return std::max(kMinSpacingShare * period_of(path.mesh, path.kind), 2.0 * half(path) + kMinGapPx);
   };
-  stats.cut_paths = cut_where_patterns_meet(paths, claims, period_of, min_spacing);
-  std::vector<Line> lines(paths.size());  // the periodic paths, as drawn
-  for (size_t i = 0; i < paths.size(); ++i)
-    if (period_of(paths[i].mesh, paths[i].kind) > 0.0 && paths[i].points.size() >= 2) {
-      lines[i].q = drawn(paths[i]);
-      lines[i].s = arc(lines[i].q);
-    }
+  stats.cut_paths = cut_where_patterns_meet(paths, lines, claims, period_of, min_spacing);
   std::vector<std::vector<double>> centres(paths.size());
   for (uint32_t i = 0; i < paths.size(); ++i) {
     if (claims[i].empty()) continue;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/math.h"
 #include "core/timer.h"
 #include "particles/centre_phase.h"
 #include "particles/link_particles.h"
@@ -119,10 +120,8 @@ void near_paths(ParticleCover& cover, const std::vector<Path>& paths, const std:
     const glm::dvec2 m = (p.a + p.b) * 0.5;
     bool near = false;
     grid.near(m, [&](uint32_t k) {
-      const glm::dvec2 d = b[k] - a[k];
-      const double dd = glm::dot(d, d);
-      const double u = dd > 0.0 ? std::clamp(glm::dot(m - a[k], d) / dd, 0.0, 1.0) : 0.0;
-      near = near || glm::length(m - (a[k] + d * u)) <= kNearPathPx;
+      const double u = nearest_on_segment(m, a[k], b[k]);
+      near = near || glm::length(m - (a[k] + (b[k] - a[k]) * u)) <= kNearPathPx;
     });
     if (near) kept.push_back(std::move(p));
   }

@@ -188,8 +188,7 @@ PathPhaseStats path_phase(std::vector<Path>& paths, std::vector<Particle>& parti
     }
     std::vector<glm::dvec2> q = path.points;
     if (path.closed) q.push_back(q[0]);
-    std::vector<double> S(q.size(), 0.0);
-    for (size_t i = 1; i < q.size(); ++i) S[i] = S[i - 1] + glm::length(q[i] - q[i - 1]);
+    const std::vector<double> S = arc_lengths(q);
 
     // The particles along it: within kReachPx of a piece, in a similar direction either way.
     std::vector<Knot> knots;

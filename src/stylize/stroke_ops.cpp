@@ -64,12 +64,6 @@ StrokeLine resample(const StrokeLine& in, double max_spacing_px) {
   return out;
 }
 
-std::vector<double> arc_lengths(const std::vector<glm::dvec2>& points) {
-  std::vector<double> s(points.size(), 0.0);
-  for (size_t i = 1; i < points.size(); ++i) s[i] = s[i - 1] + glm::length(points[i] - points[i - 1]);
-  return s;
-}
-
 glm::dvec2 rib_direction(glm::dvec2 d_in, glm::dvec2 d_out) {
   const glm::dvec2 sum = normal_of(d_in) + normal_of(d_out);
   const double len = glm::length(sum);

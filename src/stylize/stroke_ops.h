@@ -5,6 +5,7 @@
 
 #include <glm/glm.hpp>
 
+#include "core/math.h"  // arc_lengths
 #include "options/style.h"
 
 namespace inkline {
@@ -23,9 +24,6 @@ StrokeLine drop_repeated_points(const StrokeLine& in, bool closed);
 /// ceil(length / max_spacing_px) equal parts (depth interpolated); the shape is unchanged.
 /// max_spacing_px <= 0 leaves the line as it is.
 StrokeLine resample(const StrokeLine& in, double max_spacing_px);
-
-/// Arc length at each point, from 0 at the first [output px].
-std::vector<double> arc_lengths(const std::vector<glm::dvec2>& points);
 
 /// §6.1 rib scale f = |r| / |r . n| at a vertex whose incoming and outgoing unit directions
 /// are d_in and d_out (n = the outgoing segment's normal, r along the bisector of the two

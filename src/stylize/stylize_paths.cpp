@@ -165,11 +165,11 @@ std::vector<std::pair<size_t, size_t>> split_dashes(std::vector<glm::dvec2>& p, 
 // gap listed, so that the file holds where each dash is. sp: arc length at each vertex, phi
 // the phase there (increasing; a closed line's last vertex is its first again). Returns the
 // array and its offset, or nothing when an on-part is stretched or no dash meets the line.
-struct ListedDashes {
-  std::vector<double> dash;
-  double offset = 0.0;
+struct DashArray {
+  std::vector<double> dash;  // on, off, on, … [output px]
+  double offset = 0.0;       // [output px]
 };
-std::optional<ListedDashes> listed_dashes(const std::vector<double>& sp, const std::vector<double>& phi,
+std::optional<DashArray> listed_dashes(const std::vector<double>& sp, const std::vector<double>& phi,
                                           double period, double on, bool closed) {
   const double L = sp.back(), h = on * period * 0.5, P = period;
   const double phi0 = phi.front(), phi1 = phi.back(), turn = phi1 - phi0;
@@ -203,7 +203,7 @@ std::optional<ListedDashes> listed_dashes(const std::vector<double>& sp, const s
     centres.push_back(lo > k * P - h ? arc_at(hi) - h : arc_at(lo) + h);
   }
   if (centres.empty()) return std::nullopt;
-  ListedDashes out;
+  DashArray out;
   for (size_t i = 0; i < centres.size(); ++i) {
     const double next = i + 1 < centres.size() ? centres[i + 1] : closed ? centres[0] + L : L + P + 2.0 * h;
     out.dash.push_back(2.0 * h);
@@ -417,33 +417,26 @@ void stylize_path(const Path& path, const Style& style, const MeshCue* cue,
     proto.width = style.width_px * distance * depth_sum / double(n);
     const bool smooth = wiggles;  // a wiggled line is drawn as a smooth Bézier chain
     std::vector<double> none;
-    // Dashes of one period along the whole stroke: one stroke with a dash array, its phase
-    // in the file as the dash offset (a dash centred on each multiple of the period).
-    const bool uniform_phase = style.dash_period_px > 0.0 && [&] {
-      const std::vector<double> sp = arc_lengths(p);
-      for (size_t i = 0; i < p.size(); ++i)
-        if (std::abs((phi[i] - phi[0]) - sp[i]) > tol::kSamePhasePx) return false;
-      return true;
-    }();
-    if (uniform_phase && !smooth && !banded) {
-      Stroke st = proto;
-      const double on = style.dash_on * style.dash_period_px;
-      st.dash = {on, style.dash_period_px - on};
-      const double start = phi[0] + on * 0.5;
-      st.dash_offset = start - std::floor(start / style.dash_period_px) * style.dash_period_px;
-      st.closed = closed;
-      if (closed) p.pop_back();
-      st.points = std::move(p);
-      out.push_back(std::move(st));
-      return;
-    }
-    // Dashes at the pattern's pace, their gaps not (PhaseCarry::Centres): every dash listed.
+    // Dashes as one stroke with a dash array, so that the file holds where each is: of one
+    // period along the whole stroke, its phase the dash offset (a dash centred on each
+    // multiple of the period); or at the pattern's pace with uneven gaps (PhaseCarry::Centres),
+    // every dash and gap listed.
     if (style.dash_period_px > 0.0 && !smooth && !banded) {
+      const double P = style.dash_period_px;
       const std::vector<double> sp = arc_lengths(p);
-      if (const auto listed = listed_dashes(sp, phi, style.dash_period_px, style.dash_on, closed)) {
+      bool uniform = true;
+      for (size_t i = 0; i < p.size() && uniform; ++i) uniform = std::abs((phi[i] - phi[0]) - sp[i]) <= tol::kSamePhasePx;
+      std::optional<DashArray> dashes;
+      if (uniform) {
+        const double on = style.dash_on * P, start = phi[0] + on * 0.5;
+        dashes = DashArray{{on, P - on}, start - std::floor(start / P) * P};
+      } else {
+        dashes = listed_dashes(sp, phi, P, style.dash_on, closed);
+      }
+      if (dashes) {
         Stroke st = proto;
-        st.dash = listed->dash;
-        st.dash_offset = listed->offset;
+        st.dash = std::move(dashes->dash);
+        st.dash_offset = dashes->offset;
         st.closed = closed;
         if (closed) p.pop_back();
         st.points = std::move(p);
