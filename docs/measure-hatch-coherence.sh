@@ -5,7 +5,9 @@
 # frames), a zoom, a sphere under a turning light and the wave sample.
 #   docs/measure-hatch-coherence.sh
 # Prints one line per case and mode: the mean / median / least carried share of the frame
-# pairs, the mean tone error, and the hatch strokes of the first and the last frame.
+# pairs, the mean tone error, and the hatch strokes of the first and the last frame; then, for
+# the turntable with coherence on, frame by frame, how far the surface moved the strokes
+# (docs/accuracy.md, "Where the 1.5 px measure stops").
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 bin="$PWD/build/release/inkline"
@@ -51,5 +53,13 @@ for c in "${cases[@]}"; do
     tone="$(grep -o '"tone_error": [0-9.]*' "$work/s.json" | awk '{ s += $2; n++ } END { printf "%.2f", s / n }')"
     strokes="$(grep -o '"hatch_strokes": [0-9]*' "$work/s.json" | awk 'NR == 1 { f = $2 } { l = $2 } END { print f " -> " l }')"
     printf '%s\t%s\t%s\ttone_error %s\tstrokes %s\n' "$name" "$mode" "$summary" "$tone" "$strokes"
+    if [ "$name" = turntable ] && [ "$mode" = on ]; then
+      "$carry" "$work"/f-*.svg | awk '/carried/ { print $NF }' > "$work/shares"
+      grep -o '"moved_px": {"median": [0-9.]*}, "moved_within_measure": [0-9.]*, "carried_share_bound": [0-9.]*' "$work/s.json" |
+        tr -d '{},' | awk '{ print $3, $5, $7 }' | tail -n +2 | paste - "$work/shares" > "$work/motion"
+      printf '  frame\tmoved px (median)\tmoved < 1.5 px\tbound\tcarried share\n' > "$work/motion.txt"
+      awk '{ printf "  %d\t%s\t%s\t%s\t%s\n", NR + 1, $1, $2, $3, $4 }' "$work/motion" >> "$work/motion.txt"
+    fi
   done
 done
+cat "$work/motion.txt"

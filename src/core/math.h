@@ -1,7 +1,7 @@
 #pragma once
 // Small math every stage shares, defined once: π and angle conversions, the distance from a
-// point to a segment, arc lengths along a polyline, and points of a cubic Bézier. glm and std
-// only.
+// point to a segment, arc lengths along a polyline, a median, and points of a cubic Bézier.
+// glm and std only.
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -36,6 +36,15 @@ inline double nearest_on_segment(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b) {
   const glm::dvec2 d = b - a;
   const double dd = glm::dot(d, d);
   return dd > 0.0 ? std::clamp(glm::dot(p - a, d) / dd, 0.0, 1.0) : 0.0;
+}
+
+/// The median of values (the mean of the middle two when their count is even; 0 when there
+/// are none).
+inline double median(std::vector<double> values) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  const size_t h = values.size() / 2;
+  return values.size() % 2 ? values[h] : 0.5 * (values[h - 1] + values[h]);
 }
 
 /// Distance from p to the closed segment a–b (to a when a == b).

@@ -222,6 +222,12 @@ constexpr double kSupercoverSlackPx = 1e-9;  // [output px]
 /// ripple of parallel 1 px lines spaced ≤ 5 px below 1 tone level, while shading features a
 /// few px wide survive.
 constexpr double kToneErrorBlurSigmaPx = 2.0;  // [output px]
+/// The carried share of hatching across frames (docs/accuracy.md, "Hatching across frames"):
+/// a stroke counts as drawn again when a stroke of the frame before has both end points
+/// within this of its own. The measure reads the SVG files (tests/tools/hatch_carry.cpp);
+/// --stats compares it with how far the surface carried the strokes' centres
+/// (`hatch.moved_px`, `hatch.carried_share_bound`).
+constexpr double kHatchCarriedMeasurePx = 1.5;  // [output px]
 
 // ---------------------------------------------------------------------------------------
 // Hidden lines (--hidden; docs/pipeline.md, "Hidden lines").

@@ -52,6 +52,7 @@ MovedStrokes move_strokes(const std::vector<HatchStroke>& previous, const MeshGe
       continue;
     }
     HatchStroke s = old;
+    s.moved_px = glm::length(glm::dvec2(q.x, q.y) - old.centre);
     s.centre = {q.x, q.y};
     ++s.age;
     --s.frames_left;

@@ -22,7 +22,8 @@ struct MovedStrokes {
 
 /// §4 i: the last frame's strokes moved to this frame. Each centre is its surface point (face,
 /// barycentric coordinates) on g as it is now (posed, or deformed: the same faces), projected
-/// by cam (near/far set); its age grows by one and its lifetime shrinks by one. Dropped: a
+/// by cam (near/far set); its age grows by one, its lifetime shrinks by one and moved_px is
+/// how far its centre went on screen. Dropped: a
 /// stroke whose lifetime ran out, whose point leaves the image or the object or was never
 /// anchored (off_surface), or lands on a pixel of a face that shares no vertex with its own
 /// (hidden: another part of the surface is in front). `faces` must hold face IDs.

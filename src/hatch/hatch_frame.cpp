@@ -44,6 +44,7 @@ HatchFrame hatch_frame(HatchImages images, const MeshGeometry& g, const Camera& 
   out.carry.hidden = moved.dropped.hidden;
   out.carry.lifetime = moved.dropped.lifetime;
   out.new_strokes = placed.strokes.size() - placed.carry.kept;
+  for (const HatchStroke& s : moved.strokes) out.moved_px.push_back(s.moved_px);
   if (coherent) anchor_strokes(placed.strokes, g, cam, direction);  // the new ones (lifetimes set by placement)
   out.ms.emplace_back("hatch_place", t.ms());
   t.restart();

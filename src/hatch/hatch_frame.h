@@ -25,6 +25,9 @@ struct HatchFrame {
   std::optional<double> tone_error;
   CarryCounts carry;                 // what became of the previous frame's strokes (coherent frames)
   size_t new_strokes = 0;            // strokes placed anew
+  /// How far the surface moved the centre of each of the previous frame's strokes that stayed
+  /// on it (move_strokes), before placement kept or dropped them [output px].
+  std::vector<double> moved_px;
   /// ms of tone_image, direction_image, silhouette_image, (hatch_carry,) hatch_place,
   /// hatch_final and (hatch_tone_error), in that order.
   StageTimes ms;

@@ -359,6 +359,7 @@ HatchPlacement place_strokes(const ToneImage& tone, const DirectionImage& direct
       s.age = old.age;
       s.frames_left = old.frames_left;
       s.fade = stroke_fade(s.age, s.frames_left, opt.fade_frames);
+      s.moved_px = old.moved_px;
       placer.accept(s, drawn_share(s));
       strokes.push_back(std::move(s));
       ++carry.kept;

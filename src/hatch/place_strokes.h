@@ -33,6 +33,7 @@ struct HatchStroke {
   int age = 0;                     // frames it was drawn before this one
   int frames_left = 0;             // its lifetime: frames it will still be drawn after this one
   double fade = 1.0;               // the paper's tone value: 1 drawn in full, less when born or dying
+  double moved_px = 0.0;           // how far the surface moved its centre since the frame before [px]
   glm::dvec2 a() const { return path.front(); }
   glm::dvec2 b() const { return path.back(); }
 };
@@ -77,7 +78,7 @@ uint64_t hatch_seed(int x, int y);
 /// Places strokes on the object pixels of tone so that the blurred strokes match its
 /// darkness. previous (may be null): strokes of the last frame, their centres already moved
 /// with the object (move_strokes); each is tried first, in order, at its centre (not snapped
-/// to the pixel) and kept, with its seed, surface anchor and lifetime, unless it falls near a
+/// to the pixel) and kept, with its seed, surface anchor, lifetime and motion, unless it falls near a
 /// placed stroke, off the object or on a line, fails the overdraw check, or its length changes
 /// by more than opt.max_length_change of the last frame's. With previous, each stroke placed
 /// also gets its lifetime and the paper's tone value (`fade`, stroke_fade): a carried one from

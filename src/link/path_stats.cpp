@@ -79,10 +79,8 @@ PathStats path_stats(const std::vector<Path>& paths, const ZigzagOptions& opt) {
     lengths.push_back(path_length(p));
   }
   if (!lengths.empty()) {
-    std::sort(lengths.begin(), lengths.end());
-    const size_t h = lengths.size() / 2;
-    st.median_length_px = lengths.size() % 2 ? lengths[h] : 0.5 * (lengths[h - 1] + lengths[h]);
-    st.max_length_px = lengths.back();
+    st.max_length_px = *std::max_element(lengths.begin(), lengths.end());
+    st.median_length_px = median(std::move(lengths));
   }
   return st;
 }

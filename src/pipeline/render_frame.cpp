@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "core/math.h"
+#include "core/tolerances.h"
 #include "hatch/hatch_frame.h"
 #include "link/make_paths.h"
 #include "link/path_stats.h"
@@ -81,6 +83,18 @@ void add_hatch_counts(FrameStats& st, const HatchFrame& h) {
   st.add_count("hatch.dropped.tone", double(c.tone));
   st.add_count("hatch.dropped.overdraw", double(c.overdraw));
   st.add_count("hatch.dropped.length", double(c.length));
+  // How far the surface moved the strokes it carried, against the radius of the carried-share
+  // measure (docs/accuracy.md, "Where the 1.5 px measure stops"): the share of the moved
+  // strokes within it, and the share of the frame's strokes placed again within it (the first
+  // c.kept of the list), which the measure can reach if each stroke's ends move as its centre.
+  auto within = [](double d) { return d < tol::kHatchCarriedMeasurePx; };
+  const size_t kept_within =
+      size_t(std::count_if(h.strokes.begin(), h.strokes.begin() + long(std::min(c.kept, h.strokes.size())),
+                           [&](const HatchStroke& s) { return within(s.moved_px); }));
+  st.add_count("hatch.moved_px.median", median(h.moved_px));
+  st.add_count("hatch.moved_within_measure",
+               h.moved_px.empty() ? 0.0 : double(std::count_if(h.moved_px.begin(), h.moved_px.end(), within)) / double(h.moved_px.size()));
+  st.add_count("hatch.carried_share_bound", h.strokes.empty() ? 0.0 : double(kept_within) / double(h.strokes.size()));
 }
 
 void add_counts(FrameStats& st, const MeshGeometry& g, const DetectedEdges& detected,

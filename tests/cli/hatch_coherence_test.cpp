@@ -9,6 +9,7 @@
 #include <numeric>
 #include <regex>
 
+#include "core/tolerances.h"
 #include "support/cli.h"
 #include "support/hatch_carry.h"
 #include "support/scenes.h"
@@ -30,13 +31,14 @@ std::vector<double> carried(const std::string& dir, const std::string& prefix, i
   for (int k = 2; k <= n; ++k) {
     const std::vector<test::StrokeEnds> next = test::hatch_stroke_ends(test::frame_file(dir, prefix, k));
     EXPECT_FALSE(next.empty()) << "frame " << k;
-    out.push_back(test::carried_share(before, next, 1.5));
+    out.push_back(test::carried_share(before, next, tol::kHatchCarriedMeasurePx));
     before = next;
   }
   return out;
 }
 
-// Every value of a count in a --stats file, frame by frame.
+// Every value of a count in a --stats file, frame by frame (name: a regex; a nested key as
+// R"(outer": \{"inner)").
 std::vector<double> counts(const std::string& stats_file, const std::string& name) {
   const std::string text = test::slurp(stats_file);
   const std::regex re("\"" + name + "\": ([0-9.e+-]+)");
@@ -102,6 +104,25 @@ TEST(hatch_coherence, the_triceratops_turntable_redraws_its_strokes) {
   for (const char* why : {"off_surface", "hidden", "lifetime", "crowded", "overdraw", "length"})
     EXPECT_EQ(counts(dir + "/on.json", why).size(), 20u) << why;
   EXPECT_TRUE(counts(dir + "/off.json", "carried").empty());  // nothing carried, nothing said
+  // How far the surface moved the strokes bounds the measure (docs/accuracy.md, "Where the
+  // 1.5 px measure stops"): a stroke whose centre the body swept 1.5 px or more counts as not
+  // carried however it was redrawn. The body sweeps about 1.3 px a frame at first (2° a frame,
+  // about 40 px from the axis) and the bound rises from 0.58 to 0.81 as it slows; the measure
+  // follows it (measured: 0.01–0.08 below it in frames 2–10, 0.01–0.03 above from frame 11).
+  const std::vector<double> moved = counts(dir + "/on.json", R"(moved_px": \{"median)"),
+                            within = counts(dir + "/on.json", "moved_within_measure"),
+                            bound = counts(dir + "/on.json", "carried_share_bound");
+  ASSERT_EQ(moved.size(), 20u);
+  ASSERT_EQ(within.size(), 20u);
+  ASSERT_EQ(bound.size(), 20u);
+  EXPECT_GT(moved[1], 1.0);
+  EXPECT_LT(moved[1], 2.0);
+  EXPECT_LT(moved[19], moved[1]);
+  for (size_t k = 1; k < 20; ++k) {
+    EXPECT_LE(bound[k], within[k]) << "frame " << k + 1;
+    EXPECT_LE(on[k - 1], bound[k] + 0.05) << "frame " << k + 1;
+    EXPECT_GE(on[k - 1], bound[k] - 0.1) << "frame " << k + 1;
+  }
 }
 
 TEST(hatch_coherence, a_zoom_adds_strokes_as_the_model_grows_and_keeps_the_tone) {
@@ -126,6 +147,8 @@ TEST(hatch_coherence, a_turning_light_moves_the_tone_not_the_strokes) {
               dir);
   const std::vector<double> on = carried(dir, "on-", 12), off = carried(dir, "off-", 12);
   EXPECT_GE(mean(on), 0.85);  // nothing moves but the tone
+  for (double d : counts(dir + "/on.json", R"(moved_px": \{"median)")) EXPECT_LT(d, 0.01);
+  for (double s : counts(dir + "/on.json", "moved_within_measure")) EXPECT_EQ(s, 1.0);
   EXPECT_GE(mean(on), 2.0 * mean(off));
   EXPECT_LE(mean(counts(dir + "/on.json", "tone_error")), 1.1 * mean(counts(dir + "/off.json", "tone_error")));
 }

@@ -7,6 +7,7 @@
 #include <exception>
 #include <vector>
 
+#include "core/tolerances.h"
 #include "pair_summary.h"
 #include "support/hatch_carry.h"
 
@@ -15,7 +16,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: hatch-carry FRAME1.svg FRAME2.svg ...\n");
     return 2;
   }
-  constexpr double kRadiusPx = 1.5;  // the "within 1.5 px"
+  constexpr double kRadiusPx = inkline::tol::kHatchCarriedMeasurePx;  // the "within 1.5 px"
   try {
     std::vector<double> shares;
     std::vector<inkline::test::StrokeEnds> before = inkline::test::hatch_stroke_ends(argv[1]);
