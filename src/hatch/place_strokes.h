@@ -33,7 +33,7 @@ struct HatchStroke {
   int age = 0;                     // frames it was drawn before this one
   int frames_left = 0;             // its lifetime: frames it will still be drawn after this one
   double fade = 1.0;               // the paper's tone value: 1 drawn in full, less when born or dying
-  double moved_px = 0.0;           // how far the surface moved its centre since the frame before [px]
+  double moved_px = 0.0;           // how far the surface moved its centre since the frame before [px], 0 when born
   glm::dvec2 a() const { return path.front(); }
   glm::dvec2 b() const { return path.back(); }
 };

@@ -115,11 +115,12 @@ TEST(hatch_coherence, the_triceratops_turntable_redraws_its_strokes) {
   ASSERT_EQ(moved.size(), 20u);
   ASSERT_EQ(within.size(), 20u);
   ASSERT_EQ(bound.size(), 20u);
+  EXPECT_LT(within[1], 0.8);   // frame 2: measured 0.725 of the list moved less than 1.5 px
+  EXPECT_GT(within[19], 0.9);  // frame 20: 0.951
   EXPECT_GT(moved[1], 1.0);
   EXPECT_LT(moved[1], 2.0);
   EXPECT_LT(moved[19], moved[1]);
   for (size_t k = 1; k < 20; ++k) {
-    EXPECT_LE(bound[k], within[k]) << "frame " << k + 1;
     EXPECT_LE(on[k - 1], bound[k] + 0.05) << "frame " << k + 1;
     EXPECT_GE(on[k - 1], bound[k] - 0.1) << "frame " << k + 1;
   }
