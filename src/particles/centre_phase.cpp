@@ -73,12 +73,22 @@ struct Reach {
   double s_beyond;  // the centre's projection on the line the end segment reaches on
 };
 
-// The point at arc length x along q (s: its arc lengths), clamped to its ends.
-glm::dvec2 point_on(const std::vector<glm::dvec2>& q, const std::vector<double>& s, double x) {
+// Where arc length x lies along a line of arc lengths s, clamped to its ends: on the segment
+// from vertex j − 1 to j, at t along it.
+struct ArcPlace {
+  size_t j;
+  double t;
+};
+ArcPlace arc_place(const std::vector<double>& s, double x) {
   const size_t j = std::clamp<size_t>(size_t(std::upper_bound(s.begin(), s.end(), x) - s.begin()), 1, s.size() - 1);
   const double len = s[j] - s[j - 1];
-  const double t = len > 0.0 ? std::clamp((x - s[j - 1]) / len, 0.0, 1.0) : 0.0;
-  return q[j - 1] + (q[j] - q[j - 1]) * t;
+  return {j, len > 0.0 ? std::clamp((x - s[j - 1]) / len, 0.0, 1.0) : 0.0};
+}
+
+// The point at arc length x along q (s: its arc lengths), clamped to its ends.
+glm::dvec2 point_on(const std::vector<glm::dvec2>& q, const std::vector<double>& s, double x) {
+  const ArcPlace a = arc_place(s, x);
+  return q[a.j - 1] + (q[a.j] - q[a.j - 1]) * a.t;
 }
 
 // The unit direction out of a line at its first (or last) point, along its first (last)
@@ -323,9 +333,7 @@ size_t cut_where_patterns_meet(std::vector<Path>& paths, std::vector<Line>& line
           piece.kind = path.kind;
           piece.mesh = path.mesh;
           auto add = [&](double x) {
-            const size_t j = std::clamp<size_t>(size_t(std::upper_bound(S.begin(), S.end(), x) - S.begin()), 1, q.size() - 1);
-            const double len = S[j] - S[j - 1];
-            const double f = len > 0.0 ? std::clamp((x - S[j - 1]) / len, 0.0, 1.0) : 0.0;
+            const auto [j, f] = arc_place(S, x);
             piece.points.push_back(q[j - 1] + (q[j] - q[j - 1]) * f);
             if (has_depth) piece.depth.push_back(path.depth[j - 1] + (path.depth[j] - path.depth[j - 1]) * f);
           };

@@ -119,10 +119,7 @@ void near_paths(ParticleCover& cover, const std::vector<Path>& paths, const std:
   for (Particle& p : cover.particles) {
     const glm::dvec2 m = (p.a + p.b) * 0.5;
     bool near = false;
-    grid.near(m, [&](uint32_t k) {
-      const double u = nearest_on_segment(m, a[k], b[k]);
-      near = near || glm::length(m - (a[k] + (b[k] - a[k]) * u)) <= kNearPathPx;
-    });
+    grid.near(m, [&](uint32_t k) { near = near || distance_to_segment(m, a[k], b[k]) <= kNearPathPx; });
     if (near) kept.push_back(std::move(p));
   }
   cover.particles = std::move(kept);

@@ -177,19 +177,19 @@ std::optional<DashArray> listed_dashes(const std::vector<double>& sp, const std:
   // Arc length at phase x: inside, along the line; outside, at the pattern's pace (a closed
   // line: round the ring).
   auto arc_at = [&](double x) {
+    double laps = 0.0;
     if (closed) {
-      const double laps = std::floor((x - phi0) / turn);
+      laps = std::floor((x - phi0) / turn);
       x -= laps * turn;
-      const size_t j = size_t(std::upper_bound(phi.begin(), phi.end(), x) - phi.begin());
-      const size_t i = std::clamp<size_t>(j, 1, phi.size() - 1);
-      const double f = (x - phi[i - 1]) / (phi[i] - phi[i - 1]);
-      return laps * L + sp[i - 1] + (sp[i] - sp[i - 1]) * std::clamp(f, 0.0, 1.0);
+    } else if (x <= phi0) {
+      return x - phi0;
+    } else if (x >= phi1) {
+      return L + (x - phi1);
     }
-    if (x <= phi0) return x - phi0;
-    if (x >= phi1) return L + (x - phi1);
-    const size_t i = size_t(std::upper_bound(phi.begin(), phi.end(), x) - phi.begin());
+    const size_t j = size_t(std::upper_bound(phi.begin(), phi.end(), x) - phi.begin());
+    const size_t i = std::clamp<size_t>(j, 1, phi.size() - 1);
     const double f = (x - phi[i - 1]) / (phi[i] - phi[i - 1]);
-    return sp[i - 1] + (sp[i] - sp[i - 1]) * std::clamp(f, 0.0, 1.0);
+    return laps * L + sp[i - 1] + (sp[i] - sp[i - 1]) * std::clamp(f, 0.0, 1.0);
   };
   const double pace_tol = tol::kSamePhasePx * std::max(1.0, L);
   std::vector<double> centres;
